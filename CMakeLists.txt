@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.25)
+project(mhdem VERSION 0.1.0 LANGUAGES C CXX) # C: FindHDF5 probes with a C test
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MHDEM_NATIVE "Tune for this machine (-march=native) instead of x86-64-v3" OFF)
+option(MHDEM_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(MHDEM_BUILD_TESTS "Build the tests" ON)
+option(MHDEM_BUILD_BENCH "Build the benchmarks" ON)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C CXX)
+find_package(OpenMP REQUIRED)
+
+# Flags for project code only (no global flags): warnings, architecture, sanitizers.
+add_library(mhdem_project_options INTERFACE)
+target_compile_features(mhdem_project_options INTERFACE cxx_std_20)
+target_compile_options(mhdem_project_options INTERFACE -Wall -Wextra -Werror
+  $<$<CONFIG:Release>:-O3> $<$<CONFIG:RelWithDebInfo>:-O3 -fno-omit-frame-pointer>)
+if(MHDEM_NATIVE)
+  target_compile_options(mhdem_project_options INTERFACE -march=native)
+else()
+  target_compile_options(mhdem_project_options INTERFACE -march=x86-64-v3)
+endif()
+if(MHDEM_SANITIZE)
+  target_compile_options(mhdem_project_options INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(mhdem_project_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+# The code version written into every result (git describe at configure time).
+execute_process(COMMAND git describe --always --dirty --tags
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE MHDEM_GIT_DESCRIBE
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT MHDEM_GIT_DESCRIBE)
+  set(MHDEM_GIT_DESCRIBE "unknown")
+endif()
+
+add_subdirectory(engine)
+
+if(MHDEM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(MHDEM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,33 @@
+# Public headers (plain structs, no dependencies).
+add_library(mhdem_headers INTERFACE)
+target_include_directories(mhdem_headers INTERFACE include src)
+target_link_libraries(mhdem_headers INTERFACE mhdem_project_options)
+
+# Engine core: knows no YAML, HDF5 or VTK.
+add_library(mhdem_core STATIC
+  src/core/cell_grid.cpp
+  src/core/particle_generator.cpp
+  src/core/particle_checks.cpp
+  src/core/timestep.cpp
+  src/contact/contact_store.cpp
+  src/contact/restitution.cpp
+  src/scene/step_pipeline.cpp
+  src/sim/simulation.cpp
+  src/sim/progress.cpp
+)
+target_link_libraries(mhdem_core PUBLIC mhdem_headers OpenMP::OpenMP_CXX)
+
+# Edges: YAML scenes, CSV particles, HDF5 results.
+add_library(mhdem_io STATIC
+  src/io/scene_yaml.cpp
+  src/io/particle_csv.cpp
+  src/io/hdf5_writer.cpp
+  src/io/hdf5_reader.cpp
+  src/io/result_info.cpp
+)
+target_link_libraries(mhdem_io PUBLIC mhdem_headers yaml-cpp hdf5::hdf5_cpp hdf5::hdf5)
+target_compile_definitions(mhdem_io PRIVATE MHDEM_GIT_DESCRIBE="${MHDEM_GIT_DESCRIBE}")
+
+add_executable(mhdem apps/mhdem.cpp)
+target_link_libraries(mhdem PRIVATE mhdem_io mhdem_core)
+target_compile_definitions(mhdem PRIVATE MHDEM_GIT_DESCRIBE="${MHDEM_GIT_DESCRIBE}")
