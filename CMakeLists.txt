@@ -33,13 +33,13 @@ if(MHDEM_SANITIZE)
   target_link_options(mhdem_project_options INTERFACE -fsanitize=address,undefined)
 endif()
 
-# The code version written into every result (git describe at configure time).
-execute_process(COMMAND git describe --always --dirty --tags
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE MHDEM_GIT_DESCRIBE
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT MHDEM_GIT_DESCRIBE)
-  set(MHDEM_GIT_DESCRIBE "unknown")
-endif()
+# The code version written into every result: `git describe` at build time.
+set(MHDEM_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/mhdem/version.hpp)
+add_custom_target(mhdem_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${MHDEM_VERSION_HEADER}
+          -P ${CMAKE_SOURCE_DIR}/cmake/write_version.cmake
+  BYPRODUCTS ${MHDEM_VERSION_HEADER}
+  COMMENT "Recording git describe")
 
 add_subdirectory(engine)
 

@@ -14,6 +14,7 @@ add_library(mhdem_core STATIC
   src/scene/step_pipeline.cpp
   src/sim/simulation.cpp
   src/sim/progress.cpp
+  src/sim/stage_runner.cpp
 )
 target_link_libraries(mhdem_core PUBLIC mhdem_headers OpenMP::OpenMP_CXX)
 
@@ -26,8 +27,8 @@ add_library(mhdem_io STATIC
   src/io/result_info.cpp
 )
 target_link_libraries(mhdem_io PUBLIC mhdem_headers yaml-cpp hdf5::hdf5_cpp hdf5::hdf5)
-target_compile_definitions(mhdem_io PRIVATE MHDEM_GIT_DESCRIBE="${MHDEM_GIT_DESCRIBE}")
 
-add_executable(mhdem apps/mhdem.cpp)
+add_executable(mhdem apps/mhdem.cpp apps/scene_setup.cpp)
 target_link_libraries(mhdem PRIVATE mhdem_io mhdem_core)
-target_compile_definitions(mhdem PRIVATE MHDEM_GIT_DESCRIBE="${MHDEM_GIT_DESCRIBE}")
+target_include_directories(mhdem PRIVATE ${CMAKE_BINARY_DIR}/generated)
+add_dependencies(mhdem mhdem_version)

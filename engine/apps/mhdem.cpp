@@ -1,1 +1,248 @@
-int main() { return 0; }
+// mhdem: run, check and inspect scenes. Exit codes: 0 ok, 1 I/O or internal error, 2 bad input,
+// 3 a run that could not reach its stated end.
+
+#include <omp.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <exception>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "io/hdf5_writer.hpp"
+#include "io/result_info.hpp"
+#include "mhdem/errors.hpp"
+#include "mhdem/version.hpp"
+#include "scene_setup.hpp"
+#include "sim/stage_runner.hpp"
+
+namespace {
+
+constexpr const char* kVersion = MHDEM_GIT_DESCRIBE;
+
+constexpr const char* kMainHelp = R"(usage: mhdem <command> [options]
+
+commands:
+  run SCENE      run a scene and write its HDF5 result
+  check SCENE    validate a scene (and its particle input) without running it
+  info OUT.h5    summarise a result file
+  bench SCENE    time the first stage of a scene for a number of steps
+
+'mhdem <command> --help' describes each command. Exit codes: 0 ok, 1 I/O error,
+2 bad input, 3 a stage that could not reach its end criterion.
+)";
+
+constexpr const char* kRunHelp =
+    R"(usage: mhdem run SCENE [-o OUT.h5] [--set key.path=value]... [--threads N] [--quiet]
+
+Runs every stage of SCENE and writes OUT.h5 (default: <scene name>.h5 in the current
+folder). The file is written as OUT.h5.partial and renamed when the run completes.
+  -o, --output OUT.h5   result file
+  --set key.path=value  override a scene value (repeatable), e.g. --set particles.count=800
+  --threads N           OpenMP threads (default 1); results are identical for any N
+  --quiet               no progress display
+)";
+
+constexpr const char* kCheckHelp = R"(usage: mhdem check SCENE [--set key.path=value]...
+
+Validates SCENE and its particle input; prints 'ok: ...' and exits 0, or prints one line
+'FILE:LINE: key.path: expected ..., got ...' and exits 2.
+)";
+
+constexpr const char* kInfoHelp = R"(usage: mhdem info OUT.h5
+
+Prints what a result file holds: provenance, series, snapshots and summary values.
+)";
+
+constexpr const char* kBenchHelp =
+    R"(usage: mhdem bench SCENE [--steps N] [--name NAME] [--threads N] [--set key.path=value]...
+
+Prepares SCENE, applies its first stage's wall motion and runs N steps (default 2000) without
+output, then prints one line:
+  name=NAME threads=N particles=P particle_steps_per_s=R wall_s=S peak_rss_mb=M
+)";
+
+struct Options {
+  std::string command, target, output, name;
+  std::vector<std::string> overrides;
+  int threads = 1;
+  long long steps = 2000;
+  bool quiet = false, help = false;
+};
+
+[[noreturn]] void usage_error(const std::string& msg) {
+  std::fprintf(stderr, "mhdem: %s (see 'mhdem --help')\n", msg.c_str());
+  std::exit(2);
+}
+
+long long parse_count(const std::string& flag, const std::string& value, long long min) {
+  try {
+    std::size_t used = 0;
+    const long long v = std::stoll(value, &used);
+    if (used == value.size() && v >= min) return v;
+  } catch (const std::exception&) {
+  }
+  usage_error(flag + ": expected an integer >= " + std::to_string(min) + ", got '" + value + "'");
+}
+
+Options parse(int argc, char** argv) {
+  Options o;
+  std::vector<std::string> args(argv + 1, argv + argc);
+  for (std::size_t k = 0; k < args.size(); ++k) {
+    const std::string& a = args[k];
+    auto value = [&]() -> std::string {
+      if (k + 1 >= args.size()) usage_error(a + ": expected a value");
+      return args[++k];
+    };
+    if (a == "-h" || a == "--help")
+      o.help = true;
+    else if (a == "-o" || a == "--output")
+      o.output = value();
+    else if (a == "--set")
+      o.overrides.push_back(value());
+    else if (a.rfind("--set=", 0) == 0)
+      o.overrides.push_back(a.substr(6));
+    else if (a == "--threads")
+      o.threads = static_cast<int>(parse_count(a, value(), 1));
+    else if (a == "--steps")
+      o.steps = parse_count(a, value(), 1);
+    else if (a == "--name")
+      o.name = value();
+    else if (a == "--quiet")
+      o.quiet = true;
+    else if (a == "--version") {
+      std::printf("mhdem %s\n", kVersion);
+      std::exit(0);
+    } else if (!a.empty() && a[0] == '-')
+      usage_error("unknown option '" + a + "'");
+    else if (o.command.empty())
+      o.command = a;
+    else if (o.target.empty())
+      o.target = a;
+    else
+      usage_error("unexpected argument '" + a + "'");
+  }
+  return o;
+}
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+std::string host_name() {
+  char buf[256] = {};
+  gethostname(buf, sizeof buf - 1);
+  return buf;
+}
+
+std::string command_line(int argc, char** argv) {
+  std::string s = argv[0];
+  for (int k = 1; k < argc; ++k) {
+    s += ' ';
+    s += argv[k];
+  }
+  return s;
+}
+
+int cmd_check(const Options& o) {
+  const auto run = mhdem::app::prepare_run(o.target, o.overrides);
+  std::printf("ok: %s: %zu disks, %zu stages, time step %.4g s\n", o.target.c_str(),
+              run.particles.size(), run.loaded.scene.stages.size(), run.simulation->time_step());
+  return 0;
+}
+
+int cmd_run(const Options& o, int argc, char** argv) {
+  omp_set_num_threads(o.threads);
+  auto run = mhdem::app::prepare_run(o.target, o.overrides);
+  const mhdem::Scene& scene = run.loaded.scene;
+  const std::string out = o.output.empty() ? scene.name + ".h5" : o.output;
+  mhdem::Provenance prov{kVersion,
+                         scene.seed,
+                         o.threads,
+                         utc_now(),
+                         host_name(),
+                         std::filesystem::absolute(o.target).string(),
+                         command_line(argc, argv)};
+  mhdem::io::Hdf5Writer writer(out);
+  writer.begin(run.resolved_yaml, prov, mhdem::series_channels());
+  mhdem::Progress progress(!o.quiet);
+  const auto start = std::chrono::steady_clock::now();
+  mhdem::run_stages(scene, *run.simulation, writer, progress);
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  writer.set_summary("wall_s", wall);
+  writer.finish();
+  if (!o.quiet)
+    std::fprintf(stderr, "mhdem: wrote %s (%lld steps, %.1f s)\n", out.c_str(),
+                 static_cast<long long>(run.simulation->step_count), wall);
+  return 0;
+}
+
+int cmd_bench(const Options& o) {
+  omp_set_num_threads(o.threads);
+  auto run = mhdem::app::prepare_run(o.target, o.overrides);
+  mhdem::Simulation& sim = *run.simulation;
+  const mhdem::Stage& first = run.loaded.scene.stages.front();
+  if (first.kind == mhdem::StageKind::move_walls) sim.walls.velocity = first.wall_velocity;
+  sim.set_local_damping(first.local_damping);
+  sim.step(); // first touch of every array outside the timing
+  const auto start = std::chrono::steady_clock::now();
+  sim.advance(o.steps);
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double n = static_cast<double>(sim.particles.size());
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  std::printf("name=%s threads=%d particles=%zu particle_steps_per_s=%.4g wall_s=%.3f "
+              "peak_rss_mb=%.1f\n",
+              o.name.empty() ? run.loaded.scene.name.c_str() : o.name.c_str(), o.threads,
+              sim.particles.size(), n * static_cast<double>(o.steps) / wall, wall,
+              static_cast<double>(usage.ru_maxrss) / 1024.0);
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  const Options o = parse(argc, argv);
+  const char* help = o.command == "run"     ? kRunHelp
+                     : o.command == "check" ? kCheckHelp
+                     : o.command == "info"  ? kInfoHelp
+                     : o.command == "bench" ? kBenchHelp
+                                            : nullptr;
+  if (o.command.empty() || (o.help && !help)) {
+    std::fputs(kMainHelp, o.command.empty() && !o.help ? stderr : stdout);
+    return o.command.empty() && !o.help ? 2 : 0;
+  }
+  if (!help) usage_error("unknown command '" + o.command + "'");
+  if (o.help) {
+    std::fputs(help, stdout);
+    return 0;
+  }
+  if (o.target.empty()) usage_error(o.command + ": expected a file argument");
+  try {
+    if (o.command == "check") return cmd_check(o);
+    if (o.command == "run") return cmd_run(o, argc, argv);
+    if (o.command == "bench") return cmd_bench(o);
+    std::fputs(mhdem::io::describe_result(o.target).c_str(), stdout);
+    return 0;
+  } catch (const mhdem::ConfigError& e) {
+    std::fprintf(stderr, "mhdem: %s\n", e.what());
+    return 2;
+  } catch (const mhdem::RunError& e) {
+    std::fprintf(stderr, "mhdem: run failed: %s\n", e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mhdem: error: %s\n", e.what());
+    return 1;
+  }
+}

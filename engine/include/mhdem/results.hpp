@@ -22,16 +22,17 @@ struct ParticleSnapshot {
 };
 
 struct ContactSnapshot {
-  std::vector<std::int64_t> i, j;      // particle ids; j = -1 - wall id for disk-wall contacts
-  std::vector<double> fn, fs, moment;  // normal (compression +), shear, rolling moment
-  std::vector<double> overlap;         // [m]
-  std::vector<double> nx, ny;          // unit normal from i to j
+  std::vector<std::int64_t> i, j;     // particle ids; j = -1 - wall id for disk-wall contacts
+  std::vector<double> fn, fs, moment; // normal (compression +), shear, rolling moment
+  std::vector<double> overlap;        // [m]
+  std::vector<double> nx, ny;         // unit normal from i to j
 };
 
 struct WallSnapshot {
   std::array<double, kWallCount> position{}; // x of left/right, y of bottom/top [m]
   std::array<double, kWallCount> velocity{}; // [m/s]
-  std::array<double, kWallCount> force{};    // normal force the disks exert on the wall [N], + = pushing outward
+  std::array<double, kWallCount>
+      force{}; // normal force the disks exert on the wall [N], + = pushing outward
 };
 
 struct Snapshot {

@@ -29,7 +29,8 @@ struct WallMaterial {
 
 enum class RestitutionCalibration {
   exact,      // r_n chosen so the full normal law (hysteresis, no-attraction clip) gives e
-  paper_eq25, // r_n = -ln e / sqrt(ln^2 e + pi^2) (paper Eq. 25, exact only for a linear, unclipped law)
+  paper_eq25, // r_n = -ln e / sqrt(ln^2 e + pi^2) (paper Eq. 25, exact only for a linear, unclipped
+              // law)
 };
 
 struct Damping {
@@ -43,12 +44,12 @@ struct ParticleSource {
   ParticleSourceKind kind = ParticleSourceKind::generate;
   // generate: random sequential placement of `count` disks, diameters uniform by number.
   int count = 0;
-  double d_min = 6.0e-3;          // [m]
-  double d_max = 9.0e-3;          // [m]
-  double packing_fraction = 0.5;  // target solid fraction of the placement (RSA saturates ~0.55)
+  double d_min = 6.0e-3;         // [m]
+  double d_max = 9.0e-3;         // [m]
+  double packing_fraction = 0.5; // target solid fraction of the placement (RSA saturates ~0.55)
   // csv: columns x,y,r in metres; snapshot: an earlier mhdem HDF5 result.
-  std::string file;               // resolved path
-  int snapshot = -1;              // snapshot index; -1 = the last one
+  std::string file;  // resolved path
+  int snapshot = -1; // snapshot index; -1 = the last one
 };
 
 // Wall order everywhere: left, right, bottom, top.
@@ -67,8 +68,8 @@ struct Effects {
 
 struct TimeStep {
   bool automatic = true;
-  double safety = 0.2;    // fraction of the critical step (automatic mode)
-  double fixed = kUnset;  // [s], fixed mode
+  double safety = 0.2;   // fraction of the critical step (automatic mode)
+  double fixed = kUnset; // [s], fixed mode
 };
 
 struct Neighbour {
@@ -98,8 +99,8 @@ struct Stage {
 };
 
 struct Outputs {
-  std::int64_t series_every = 100;    // steps between series rows
-  std::int64_t snapshot_every = 0;    // steps between snapshots; 0 = none periodic
+  std::int64_t series_every = 100; // steps between series rows
+  std::int64_t snapshot_every = 0; // steps between snapshots; 0 = none periodic
   bool snapshot_at_stage_end = true;
   bool snapshot_at_start = true;
 };

@@ -1,1 +1,400 @@
-// in progress
+// Reading mhdem result files (docs/output-schema.md) with the HDF5 C++ API. Every problem is a
+// one-line ConfigError "FILE: /hdf5/path: expected ..., got ..."; HDF5's own error stack is never
+// printed.
+
+#include "io/hdf5_reader.hpp"
+
+#include <H5Cpp.h>
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <system_error>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "mhdem/errors.hpp"
+
+namespace mhdem::io {
+namespace {
+
+constexpr int kFormatVersion = 1;
+
+herr_t collect_innermost(unsigned n, const H5E_error2_t* err, void* client) {
+  if (n == 0 && err != nullptr && err->desc != nullptr)
+    *static_cast<std::string*>(client) = err->desc;
+  return 0;
+}
+
+// The most specific message on the HDF5 error stack (or the exception's own message).
+std::string hdf5_detail(const H5::Exception& e) {
+  std::string desc;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, collect_innermost, &desc);
+  H5Eclear2(H5E_DEFAULT);
+  const std::string key = "error message = '";
+  if (const auto at = desc.find(key); at != std::string::npos) {
+    const auto begin = at + key.size();
+    const auto end = desc.find('\'', begin);
+    if (end != std::string::npos && end > begin) return desc.substr(begin, end - begin);
+  }
+  if (const auto comma = desc.find(", "); comma != std::string::npos) desc.resize(comma);
+  return desc.empty() ? e.getDetailMsg() : desc;
+}
+
+std::string type_class_name(H5T_class_t c) {
+  switch (c) {
+  case H5T_INTEGER:
+    return "an integer";
+  case H5T_FLOAT:
+    return "a floating-point";
+  case H5T_STRING:
+    return "a string";
+  default:
+    return "a non-numeric";
+  }
+}
+
+std::string join(const std::vector<std::string>& items) {
+  std::string out;
+  for (const std::string& s : items) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}
+
+// An open, validated result file. Every method names the file and the HDF5 path in its errors.
+class ResultFile {
+public:
+  explicit ResultFile(std::string path)
+      : path_(std::move(path)) {
+    H5::Exception::dontPrint();
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::file_status st = fs::status(path_, ec);
+    if (!fs::exists(st))
+      throw ConfigError(path_ + ": expected an existing mhdem result file, got no such file");
+    if (fs::is_directory(st))
+      throw ConfigError(path_ + ": expected an mhdem result file, got a folder");
+    const htri_t is_hdf5 = H5Fis_hdf5(path_.c_str());
+    if (is_hdf5 == 0)
+      throw ConfigError(path_ +
+                        ": expected an HDF5 file (an mhdem result), got a file that is not HDF5");
+    try {
+      if (is_hdf5 < 0) throw H5::FileIException("H5Fis_hdf5", "cannot read the file");
+      file_.openFile(path_, H5F_ACC_RDONLY);
+    } catch (const H5::Exception& e) {
+      throw ConfigError(path_ + ": cannot open the file: " + hdf5_detail(e));
+    }
+    const std::string mhdem = "\"mhdem-result\" (an mhdem result file)";
+    const std::string format = string_attribute(file_, "/", "format", mhdem);
+    if (format != "mhdem-result") fail("/@format", mhdem, "\"" + format + "\"");
+    const std::int64_t version = int_attribute(file_, "/", "format_version");
+    if (version != kFormatVersion)
+      fail("/@format_version", std::to_string(kFormatVersion),
+           std::to_string(version) + " (written by a different mhdem version)");
+  }
+
+  const std::string& path() const { return path_; }
+
+  [[noreturn]] void fail(const std::string& where, const std::string& expected,
+                         const std::string& got) const {
+    throw ConfigError(path_ + ": " + where + ": expected " + expected + ", got " + got);
+  }
+  [[noreturn]] void hdf5_failure(const std::string& where, const H5::Exception& e) const {
+    throw ConfigError(path_ + ": " + where + ": cannot read: " + hdf5_detail(e));
+  }
+
+  bool has(const std::string& where) const {
+    try {
+      // Check component by component: H5Lexists fails on a missing intermediate group.
+      std::string prefix;
+      for (std::size_t at = 1; at <= where.size(); ++at) {
+        if (at == where.size() || where[at] == '/') {
+          prefix = where.substr(0, at);
+          if (!file_.nameExists(prefix)) return false;
+        }
+      }
+      return true;
+    } catch (const H5::Exception& e) {
+      hdf5_failure(where, e);
+    }
+  }
+
+  H5::Group group(const std::string& where, const std::string& expected = "a group") const {
+    if (!has(where)) fail(where, expected, "none");
+    try {
+      if (file_.childObjType(where) != H5O_TYPE_GROUP) fail(where, expected, "another object");
+      return file_.openGroup(where);
+    } catch (const H5::Exception& e) {
+      hdf5_failure(where, e);
+    }
+  }
+
+  H5::DataSet dataset(const std::string& where) const {
+    if (!has(where)) fail(where, "a dataset", "none");
+    try {
+      if (file_.childObjType(where) != H5O_TYPE_DATASET) fail(where, "a dataset", "a group");
+      return file_.openDataSet(where);
+    } catch (const H5::Exception& e) {
+      hdf5_failure(where, e);
+    }
+  }
+
+  H5::Attribute attribute(const H5::H5Object& object, const std::string& where,
+                          const std::string& name, H5T_class_t type_class,
+                          const std::string& expected) const {
+    const std::string at = where == "/" ? "/@" + name : where + "@" + name;
+    try {
+      if (!object.attrExists(name)) fail(at, expected, "none");
+      H5::Attribute attr = object.openAttribute(name);
+      if (attr.getTypeClass() != type_class)
+        fail(at, expected, type_class_name(attr.getTypeClass()) + " attribute");
+      if (attr.getSpace().getSimpleExtentNpoints() != 1)
+        fail(at, expected, std::to_string(attr.getSpace().getSimpleExtentNpoints()) + " values");
+      return attr;
+    } catch (const H5::Exception& e) {
+      hdf5_failure(at, e);
+    }
+  }
+
+  std::string string_attribute(const H5::H5Object& object, const std::string& where,
+                               const std::string& name,
+                               const std::string& expected = "a string attribute") const {
+    try {
+      H5::Attribute attr = attribute(object, where, name, H5T_STRING, expected);
+      std::string value;
+      attr.read(attr.getStrType(), value);
+      return value;
+    } catch (const H5::Exception& e) {
+      hdf5_failure(where + "@" + name, e);
+    }
+  }
+
+  std::int64_t int_attribute(const H5::H5Object& object, const std::string& where,
+                             const std::string& name) const {
+    try {
+      H5::Attribute attr = attribute(object, where, name, H5T_INTEGER, "an integer attribute");
+      std::int64_t value = 0;
+      attr.read(H5::PredType::NATIVE_INT64, &value);
+      return value;
+    } catch (const H5::Exception& e) {
+      hdf5_failure(where + "@" + name, e);
+    }
+  }
+
+  double double_attribute(const H5::H5Object& object, const std::string& where,
+                          const std::string& name) const {
+    try {
+      H5::Attribute attr = attribute(object, where, name, H5T_FLOAT, "a float64 attribute");
+      double value = 0.0;
+      attr.read(H5::PredType::NATIVE_DOUBLE, &value);
+      return value;
+    } catch (const H5::Exception& e) {
+      hdf5_failure(where + "@" + name, e);
+    }
+  }
+
+  // A 1-D numeric dataset. T is double (float64 datasets) or std::int64_t (integer datasets).
+  template <class T> std::vector<T> array(const std::string& where) const {
+    constexpr bool is_double = std::is_same_v<T, double>;
+    const std::string expected = is_double ? "a 1-D float64 dataset" : "a 1-D int64 dataset";
+    H5::DataSet ds = dataset(where);
+    try {
+      const H5T_class_t c = ds.getTypeClass();
+      if (c != (is_double ? H5T_FLOAT : H5T_INTEGER))
+        fail(where, expected, type_class_name(c) + " dataset");
+      const H5::DataSpace space = ds.getSpace();
+      if (space.getSimpleExtentNdims() != 1)
+        fail(where, expected, std::to_string(space.getSimpleExtentNdims()) + " dimensions");
+      hsize_t n = 0;
+      space.getSimpleExtentDims(&n);
+      std::vector<T> values(n);
+      if (n > 0)
+        ds.read(values.data(),
+                is_double ? H5::PredType::NATIVE_DOUBLE : H5::PredType::NATIVE_INT64);
+      return values;
+    } catch (const H5::Exception& e) {
+      hdf5_failure(where, e);
+    }
+  }
+
+  // Names of the members of a group, in creation order when the file tracks it (mhdem does).
+  std::vector<std::string> members(const std::string& where) const {
+    const H5::Group g = group(where);
+    const hid_t id = g.getId();
+    H5G_info_t info;
+    if (H5Gget_info(id, &info) < 0) hdf5_failure(where, H5::GroupIException("H5Gget_info", ""));
+    for (H5_index_t index : {H5_INDEX_CRT_ORDER, H5_INDEX_NAME}) {
+      std::vector<std::string> names;
+      for (hsize_t k = 0; k < info.nlinks; ++k) {
+        const ssize_t len =
+            H5Lget_name_by_idx(id, ".", index, H5_ITER_INC, k, nullptr, 0, H5P_DEFAULT);
+        if (len < 0) break;
+        std::string name(static_cast<std::size_t>(len) + 1, '\0');
+        H5Lget_name_by_idx(id, ".", index, H5_ITER_INC, k, name.data(), name.size(), H5P_DEFAULT);
+        name.resize(static_cast<std::size_t>(len));
+        names.push_back(std::move(name));
+      }
+      if (names.size() == info.nlinks) {
+        H5Eclear2(H5E_DEFAULT);
+        return names;
+      }
+    }
+    hdf5_failure(where, H5::GroupIException("H5Lget_name_by_idx", "cannot list the group"));
+  }
+
+  int snapshot_count() const {
+    const H5::Group g = group("/snapshots");
+    const std::int64_t count = int_attribute(g, "/snapshots", "count");
+    if (count < 0 || count > 1000000000)
+      fail("/snapshots@count", "a snapshot count >= 0", std::to_string(count));
+    return static_cast<int>(count);
+  }
+
+  // The HDF5 path of snapshot `index` (-1 = the last one), checked to exist.
+  std::string snapshot_path(int index) const {
+    const int count = snapshot_count();
+    const std::string range = count == 0 ? "none written" : "0.." + std::to_string(count - 1);
+    if (index == -1) {
+      if (count == 0) fail("/snapshots", "at least one snapshot (for index -1 = last)", "none");
+      index = count - 1;
+    }
+    const std::string where = "/snapshots/" + std::to_string(index);
+    if (index < -1)
+      fail(where, "an existing snapshot (" + range + ") or -1 for the last", std::to_string(index));
+    if (index >= count) fail(where, "an existing snapshot (" + range + ")", std::to_string(index));
+    if (!has(where))
+      fail(where, "an existing snapshot group (/snapshots@count = " + std::to_string(count) + ")",
+           "none");
+    return where;
+  }
+
+  const H5::H5File& file() const { return file_; }
+
+private:
+  std::string path_;
+  H5::H5File file_;
+};
+
+template <class T>
+void expect_length(const ResultFile& f, const std::string& where, const std::vector<T>& v,
+                   std::size_t n, const std::string& reference) {
+  if (v.size() != n)
+    f.fail(where, std::to_string(n) + " values (as " + reference + ")", std::to_string(v.size()));
+}
+
+std::array<double, kWallCount> read_walls(const ResultFile& f, const std::string& where) {
+  const std::vector<double> v = f.array<double>(where);
+  if (v.size() != kWallCount)
+    f.fail(where, std::to_string(kWallCount) + " values (left, right, bottom, top)",
+           std::to_string(v.size()));
+  std::array<double, kWallCount> out{};
+  for (int k = 0; k < kWallCount; ++k) out[k] = v[k];
+  return out;
+}
+
+} // namespace
+
+int snapshot_count(const std::string& path) {
+  return ResultFile(path).snapshot_count();
+}
+
+Snapshot read_snapshot(const std::string& path, int index) {
+  const ResultFile f(path);
+  const std::string where = f.snapshot_path(index);
+  const H5::Group g = f.group(where);
+  Snapshot s;
+  s.label = f.string_attribute(g, where, "label");
+  s.stage = f.string_attribute(g, where, "stage");
+  s.time = f.double_attribute(g, where, "time");
+  s.step = f.int_attribute(g, where, "step");
+
+  const std::string pw = where + "/particles/";
+  ParticleSnapshot& p = s.particles;
+  p.id = f.array<std::int64_t>(pw + "id");
+  const std::size_t np = p.id.size();
+  const std::string pid = pw + "id";
+  for (auto [name, v] : {std::pair{"x", &p.x},
+                         {"y", &p.y},
+                         {"r", &p.r},
+                         {"vx", &p.vx},
+                         {"vy", &p.vy},
+                         {"omega", &p.omega},
+                         {"fx", &p.fx},
+                         {"fy", &p.fy},
+                         {"torque", &p.torque}}) {
+    *v = f.array<double>(pw + name);
+    expect_length(f, pw + name, *v, np, pid);
+  }
+
+  const std::string cw = where + "/contacts/";
+  ContactSnapshot& c = s.contacts;
+  c.i = f.array<std::int64_t>(cw + "i");
+  const std::size_t nc = c.i.size();
+  const std::string ci = cw + "i";
+  c.j = f.array<std::int64_t>(cw + "j");
+  expect_length(f, cw + "j", c.j, nc, ci);
+  for (auto [name, v] : {std::pair{"fn", &c.fn},
+                         {"fs", &c.fs},
+                         {"moment", &c.moment},
+                         {"overlap", &c.overlap},
+                         {"nx", &c.nx},
+                         {"ny", &c.ny}}) {
+    *v = f.array<double>(cw + name);
+    expect_length(f, cw + name, *v, nc, ci);
+  }
+
+  const std::string ww = where + "/walls/";
+  s.walls.position = read_walls(f, ww + "position");
+  s.walls.velocity = read_walls(f, ww + "velocity");
+  s.walls.force = read_walls(f, ww + "force");
+  return s;
+}
+
+InitialParticles read_snapshot_particles(const std::string& path, int index) {
+  const ResultFile f(path);
+  const std::string pw = f.snapshot_path(index) + "/particles/";
+  InitialParticles p;
+  p.r = f.array<double>(pw + "r");
+  const std::size_t n = p.r.size();
+  const std::string pr = pw + "r";
+  for (auto [name, v] :
+       {std::pair{"x", &p.x}, {"y", &p.y}, {"vx", &p.vx}, {"vy", &p.vy}, {"omega", &p.omega}}) {
+    *v = f.array<double>(pw + name);
+    expect_length(f, pw + name, *v, n, pr);
+  }
+  return p;
+}
+
+std::vector<double> read_series(const std::string& path, const std::string& name) {
+  const ResultFile f(path);
+  const std::string where = "/series/" + name;
+  if (name.empty() || name.find('/') != std::string::npos || !f.has(where)) {
+    const std::vector<std::string> names = f.members("/series");
+    f.fail(where,
+           names.empty() ? std::string("an existing series (the file has none)")
+                         : "an existing series (" + join(names) + ")",
+           "\"" + name + "\"");
+  }
+  return f.array<double>(where);
+}
+
+std::string read_config_text(const std::string& path) {
+  const ResultFile f(path);
+  const std::string where = "/config";
+  H5::DataSet ds = f.dataset(where);
+  try {
+    if (ds.getTypeClass() != H5T_STRING)
+      f.fail(where, "a string dataset", type_class_name(ds.getTypeClass()) + " dataset");
+    if (ds.getSpace().getSimpleExtentNpoints() != 1)
+      f.fail(where, "a scalar string dataset",
+             std::to_string(ds.getSpace().getSimpleExtentNpoints()) + " values");
+    std::string text;
+    ds.read(text, ds.getStrType());
+    return text;
+  } catch (const H5::Exception& e) {
+    f.hdf5_failure(where, e);
+  }
+}
+
+} // namespace mhdem::io

@@ -1,1 +1,997 @@
-// in progress
+// YAML scene files -> validated mhdem::Scene (see docs/configs.md for the format).
+//
+// Flow: read the file, parse it with yaml-cpp, apply the --set overrides to the YAML tree, then
+// convert the tree into a Scene, checking every key, type and range on the way. Every error is a
+// one-line ConfigError "FILE:LINE: key.path: expected ..., got ...".
+
+#include "io/scene_yaml.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <limits>
+#include <numbers>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+#include "mhdem/errors.hpp"
+
+namespace mhdem::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kDocumentPath = "(document)";  // the key path shown for the whole file
+constexpr const char* kOverrideFile = "--set";       // the FILE shown for errors in overrides
+constexpr std::int64_t kMaxCount = 10000000;         // generate: at most this many disks
+constexpr std::uintmax_t kMaxSceneBytes = 64u << 20; // a scene file is small; refuse huge files
+constexpr std::size_t kMaxShown = 60;                // characters of user text quoted in messages
+
+// ---------------------------------------------------------------------------------------------
+// Text helpers
+
+// Length of the valid UTF-8 sequence starting at s[i], or 0.
+std::size_t utf8_length(std::string_view s, std::size_t i) {
+  const auto c = static_cast<unsigned char>(s[i]);
+  const std::size_t n = c >= 0xc2 && c <= 0xdf   ? 2
+                        : c >= 0xe0 && c <= 0xef ? 3
+                        : c >= 0xf0 && c <= 0xf4 ? 4
+                                                 : 0;
+  if (n == 0 || i + n > s.size()) return 0;
+  for (std::size_t k = 1; k < n; ++k)
+    if ((static_cast<unsigned char>(s[i + k]) & 0xc0) != 0x80) return 0;
+  return n;
+}
+
+// User text made safe for a one-line message: control bytes and invalid UTF-8 escaped as \xNN,
+// long text cut.
+std::string printable(std::string_view s, std::size_t max_shown = kMaxShown) {
+  std::string out;
+  for (std::size_t i = 0; i < s.size();) {
+    if (out.size() >= max_shown) {
+      out += "...";
+      break;
+    }
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (c >= 0x20 && c < 0x7f) {
+      out += static_cast<char>(c);
+      ++i;
+    } else if (const std::size_t n = c >= 0x80 ? utf8_length(s, i) : 0; n > 0) {
+      out.append(s.substr(i, n));
+      i += n;
+    } else {
+      static constexpr char kHex[] = "0123456789abcdef";
+      out += "\\x";
+      out += kHex[c >> 4];
+      out += kHex[c & 0xf];
+      ++i;
+    }
+  }
+  return out;
+}
+
+std::string in_quotes(std::string_view s) {
+  return std::string("'").append(printable(s)).append("'"); // appends only: see throw_at
+}
+
+// Shortest decimal text that reads back as exactly the same double.
+std::string format_double(double v) {
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+
+std::string join_path(const std::string& parent, const std::string& key) {
+  return parent.empty() ? key : parent + "." + key;
+}
+
+// True if `path` is `prefix` or lies below it ("a.b" is below "a", "ab" is not).
+bool path_within(const std::string& path, const std::string& prefix) {
+  if (prefix.empty()) return true;
+  if (path.size() < prefix.size() || path.compare(0, prefix.size(), prefix) != 0) return false;
+  return path.size() == prefix.size() || path[prefix.size()] == '.';
+}
+
+bool is_digits(std::string_view s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+std::string lowercase(std::string_view s) {
+  std::string out(s);
+  for (char& c : out)
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  return out;
+}
+
+bool is_nonfinite_word(std::string_view s) {
+  const std::string l = lowercase(s);
+  for (const char* w : {".nan", "nan", ".inf", "+.inf", "-.inf", "inf", "+inf", "-inf", "infinity",
+                        "+infinity", "-infinity"})
+    if (l == w) return true;
+  return false;
+}
+
+enum class NumberStatus { ok, syntax, out_of_range };
+
+// A decimal number: [-+]? (digits (. digits?)? | . digits) ([eE] [-+]? digits)?. No hex, no
+// words; the result is finite (overflow and underflow to zero are out_of_range).
+NumberStatus parse_decimal(std::string_view s, double& out) {
+  std::size_t i = 0;
+  const std::size_t n = s.size();
+  const auto digits = [&] {
+    const std::size_t start = i;
+    while (i < n && s[i] >= '0' && s[i] <= '9') ++i;
+    return i - start;
+  };
+  if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
+  std::size_t mantissa = digits();
+  if (i < n && s[i] == '.') {
+    ++i;
+    mantissa += digits();
+  }
+  if (mantissa == 0) return NumberStatus::syntax;
+  if (i < n && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
+    if (digits() == 0) return NumberStatus::syntax;
+  }
+  if (i != n) return NumberStatus::syntax;
+  std::string_view body = s;
+  if (body.front() == '+') body.remove_prefix(1);
+  const auto res = std::from_chars(body.data(), body.data() + body.size(), out);
+  if (res.ec == std::errc::result_out_of_range) return NumberStatus::out_of_range;
+  if (res.ec != std::errc() || res.ptr != body.data() + body.size()) return NumberStatus::syntax;
+  if (!std::isfinite(out)) return NumberStatus::out_of_range;
+  return NumberStatus::ok;
+}
+
+// An integer: [-+]? digits, in the range of T.
+template <class T> NumberStatus parse_integer(std::string_view s, T& out) {
+  std::string_view body = s;
+  if (!body.empty() && body.front() == '+') body.remove_prefix(1);
+  const std::string_view unsigned_part =
+      (!body.empty() && body.front() == '-') ? body.substr(1) : body;
+  if (!is_digits(unsigned_part)) return NumberStatus::syntax;
+  const auto res = std::from_chars(body.data(), body.data() + body.size(), out);
+  if (res.ec == std::errc::result_out_of_range) return NumberStatus::out_of_range;
+  if (res.ec != std::errc() || res.ptr != body.data() + body.size())
+    return NumberStatus::out_of_range; // e.g. a '-' sign for an unsigned type
+  return NumberStatus::ok;
+}
+
+// What a node is, for the "got ..." part of a message.
+std::string describe(const YAML::Node& node) {
+  if (!node.IsDefined()) return "nothing";
+  switch (node.Type()) {
+  case YAML::NodeType::Null:
+    return "null";
+  case YAML::NodeType::Scalar:
+    return in_quotes(node.Scalar());
+  case YAML::NodeType::Sequence:
+    return "a list";
+  case YAML::NodeType::Map:
+    return "a mapping";
+  default:
+    return "nothing";
+  }
+}
+
+std::string join_names(std::initializer_list<const char*> names) {
+  std::string out;
+  for (const char* n : names) {
+    if (!out.empty()) out += ", ";
+    out += n;
+  }
+  return out;
+}
+
+[[noreturn]] void throw_at(const std::string& file, int line, const std::string& key_path,
+                           const std::string& expected, const std::string& got) {
+  // Appends only: GCC 12 gives a false -Wrestrict for `"literal" + std::string` at -O3.
+  std::string msg = file;
+  if (line >= 0) msg.append(":").append(std::to_string(line));
+  // Without a line the error is about the file itself: no key path.
+  if (line >= 0 || !key_path.empty())
+    msg.append(": ").append(key_path.empty() ? std::string(kDocumentPath) : key_path);
+  msg.append(": expected ").append(expected).append(", got ").append(got);
+  std::replace_if(
+      msg.begin(), msg.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
+  throw ConfigError(msg);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Reading the file
+
+std::string read_scene_text(const std::string& path) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (!fs::exists(st)) throw_at(path, -1, "", "a readable scene file", "no such file");
+  if (fs::is_directory(st)) throw_at(path, -1, "", "a readable scene file", "a directory");
+  if (fs::is_regular_file(st)) {
+    const std::uintmax_t size = fs::file_size(path, ec);
+    if (!ec && size > kMaxSceneBytes)
+      throw_at(path, -1, "", "a scene file of at most 64 MiB",
+               "a file of " + std::to_string(size) + " bytes");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw_at(path, -1, "", "a readable scene file", "an unreadable file");
+  std::string text;
+  char buf[1 << 16];
+  while (in) {
+    in.read(buf, sizeof buf);
+    text.append(buf, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxSceneBytes)
+      throw_at(path, -1, "", "a scene file of at most 64 MiB", "a larger file");
+  }
+  if (in.bad()) throw_at(path, -1, "", "a readable scene file", "a read error");
+  return text;
+}
+
+YAML::Node parse_scene_text(const std::string& path, const std::string& text) {
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    throw_at(path, e.mark.is_null() ? 1 : e.mark.line + 1, "", "valid YAML", in_quotes(e.msg));
+  }
+  if (docs.empty() || (docs.size() == 1 && docs[0].IsNull()))
+    throw_at(path, 1, "", "a mapping of scene keys", "an empty file");
+  if (docs.size() > 1)
+    throw_at(path, docs[1].Mark().is_null() ? 1 : docs[1].Mark().line + 1, "",
+             "a single YAML document", std::to_string(docs.size()) + " documents");
+  if (!docs[0].IsMap())
+    throw_at(path, docs[0].Mark().is_null() ? 1 : docs[0].Mark().line + 1, "",
+             "a mapping of scene keys", describe(docs[0]));
+  return docs[0];
+}
+
+// ---------------------------------------------------------------------------------------------
+// Overrides: "key.path=value", applied to the YAML tree. Returns the canonical path (list items
+// by index) of the value that was set.
+
+[[noreturn]] void override_fail(const std::string& key_path, const std::string& expected,
+                                const std::string& got) {
+  throw_at(kOverrideFile, 0, key_path.empty() ? "(override)" : key_path, expected, got);
+}
+
+std::string trim(std::string_view s) {
+  const auto first = s.find_first_not_of(" \t");
+  if (first == std::string_view::npos) return {};
+  const auto last = s.find_last_not_of(" \t");
+  return std::string(s.substr(first, last - first + 1));
+}
+
+// The child of a map with the given key, or an undefined node.
+YAML::Node map_child(const YAML::Node& map, const std::string& key) {
+  for (auto it = map.begin(); it != map.end(); ++it)
+    if (it->first.IsScalar() && it->first.Scalar() == key) return it->second;
+  return YAML::Node(YAML::NodeType::Undefined);
+}
+
+// Index of a list item addressed by index or by its `name`; -1 if there is none.
+long list_index(const YAML::Node& list, const std::string& segment) {
+  const auto size = static_cast<long>(list.size());
+  if (is_digits(segment)) {
+    long index = -1;
+    const auto res = std::from_chars(segment.data(), segment.data() + segment.size(), index);
+    if (res.ec == std::errc() && index < size) return index;
+    return -1;
+  }
+  for (long i = 0; i < size; ++i) {
+    const YAML::Node item = list[static_cast<std::size_t>(i)];
+    if (!item.IsMap()) continue;
+    const YAML::Node name = map_child(item, "name");
+    if (name.IsScalar() && name.Scalar() == segment) return i;
+  }
+  return -1;
+}
+
+std::string apply_override(YAML::Node& root, const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos) override_fail("", "key.path=value", in_quotes(text));
+  const std::string key = trim(std::string_view(text).substr(0, eq));
+  const std::string value_text = trim(std::string_view(text).substr(eq + 1));
+  std::vector<std::string> segments;
+  {
+    std::size_t start = 0;
+    for (;;) {
+      const auto dot = key.find('.', start);
+      segments.push_back(key.substr(start, dot == std::string::npos ? dot : dot - start));
+      if (dot == std::string::npos) break;
+      start = dot + 1;
+    }
+  }
+  for (const auto& s : segments)
+    if (s.empty()) override_fail("", "key.path=value with non-empty keys", in_quotes(text));
+
+  const YAML::Node value = [&] {
+    try {
+      return YAML::Load(value_text);
+    } catch (const YAML::Exception& e) {
+      override_fail(key, "a YAML value", in_quotes(value_text) + " (" + printable(e.msg) + ")");
+    }
+  }();
+
+  YAML::Node cur = root;
+  std::string canonical;
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    const std::string& seg = segments[i];
+    const bool last = i + 1 == segments.size();
+    if (cur.IsNull()) cur = YAML::Node(YAML::NodeType::Map); // replaces the null in the tree
+    if (cur.IsMap()) {
+      canonical = join_path(canonical, seg);
+      if (last) {
+        cur[seg] = value;
+        break;
+      }
+      // Never `node = other` on a bound node: yaml-cpp would overwrite the node it refers to.
+      YAML::Node child = map_child(cur, seg);
+      if (!child.IsDefined()) {
+        cur[seg] = YAML::Node(YAML::NodeType::Map);
+        child.reset(map_child(cur, seg));
+      }
+      cur.reset(child);
+    } else if (cur.IsSequence()) {
+      const long index = list_index(cur, seg);
+      if (index < 0)
+        override_fail(join_path(canonical, seg),
+                      "an index below " + std::to_string(cur.size()) + " or the name of an item",
+                      in_quotes(seg));
+      canonical = join_path(canonical, std::to_string(index));
+      if (last) {
+        cur[static_cast<std::size_t>(index)] = value;
+        break;
+      }
+      YAML::Node child = cur[static_cast<std::size_t>(index)];
+      cur.reset(child);
+    } else {
+      override_fail(canonical, "a mapping or a list to set " + in_quotes(seg) + " in",
+                    describe(cur));
+    }
+  }
+  return canonical;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Conversion of the tree into a Scene
+
+struct Field {
+  YAML::Node node;
+  std::string path;
+};
+
+class Converter;
+
+// A YAML mapping whose keys are checked against a list of allowed names.
+class MapView {
+public:
+  MapView(Converter& conv, const Field& field, std::initializer_list<const char*> allowed);
+  std::optional<Field> get(const std::string& key) const;
+  Field require(const std::string& key) const;
+  bool has(const std::string& key) const { return get(key).has_value(); }
+  const std::string& path() const { return path_; }
+
+private:
+  Converter& conv_;
+  std::string path_;
+  std::vector<std::pair<std::string, YAML::Node>> entries_;
+};
+
+class Converter {
+public:
+  Converter(LoadedScene& out, std::vector<std::string> overridden)
+      : out_(out)
+      , overridden_(std::move(overridden)) {}
+
+  // Line to record for `path` whose node (key or list item) is `mark_node`; 0 = from --set.
+  int line_of(const std::string& path, const YAML::Node& mark_node) const {
+    for (const auto& o : overridden_)
+      if (path_within(path, o)) return 0;
+    const YAML::Mark mark = mark_node.Mark();
+    if (mark.is_null()) return 0; // created by an override
+    return mark.line + 1;
+  }
+  void note(const std::string& path, const YAML::Node& mark_node) {
+    out_.lines[path] = line_of(path, mark_node);
+  }
+  [[noreturn]] void fail(const std::string& path, const std::string& expected,
+                         const std::string& got) const {
+    out_.fail(path, expected, got);
+  }
+
+  // -- scalars ---------------------------------------------------------------------------------
+
+  // The scalar text of a plain (unquoted) scalar, or fail with `what` expected.
+  const std::string& plain_scalar(const Field& f, const std::string& what) const {
+    if (!f.node.IsScalar()) fail(f.path, what, describe(f.node));
+    if (f.node.Tag() != "?") fail(f.path, what, "the string " + in_quotes(f.node.Scalar()));
+    return f.node.Scalar();
+  }
+
+  double number(const Field& f) const {
+    const std::string& s = plain_scalar(f, "a number");
+    double v = 0.0;
+    switch (parse_decimal(s, v)) {
+    case NumberStatus::ok:
+      return v;
+    case NumberStatus::out_of_range:
+      fail(f.path, "a finite number", in_quotes(s));
+    case NumberStatus::syntax:
+      break;
+    }
+    if (is_nonfinite_word(s)) fail(f.path, "a finite number", in_quotes(s));
+    fail(f.path, "a number", in_quotes(s));
+  }
+
+  template <class Pred> double number_if(const Field& f, const std::string& what, Pred ok) const {
+    const double v = number(f);
+    if (!ok(v)) fail(f.path, what, printable(f.node.Scalar()));
+    return v;
+  }
+
+  template <class T, class Pred>
+  T integer_if(const Field& f, const std::string& what, Pred ok) const {
+    const std::string& s = plain_scalar(f, "an integer");
+    T v{};
+    switch (parse_integer(s, v)) {
+    case NumberStatus::ok:
+      if (!ok(v)) fail(f.path, what, printable(s));
+      return v;
+    case NumberStatus::out_of_range:
+      fail(f.path, what, printable(s));
+    case NumberStatus::syntax:
+      break;
+    }
+    fail(f.path, "an integer", in_quotes(s));
+  }
+
+  bool boolean(const Field& f) const {
+    const std::string& s = plain_scalar(f, "true or false");
+    if (s == "true" || s == "True" || s == "TRUE") return true;
+    if (s == "false" || s == "False" || s == "FALSE") return false;
+    fail(f.path, "true or false", in_quotes(s));
+  }
+
+  // Any scalar, quoted or not; null is not a string.
+  std::string text(const Field& f) const {
+    if (!f.node.IsScalar()) fail(f.path, "a string", describe(f.node));
+    if (f.node.Scalar().empty()) fail(f.path, "a non-empty string", "''");
+    return f.node.Scalar();
+  }
+
+  std::string choice(const Field& f, std::initializer_list<const char*> names) const {
+    const std::string expected = "one of: " + join_names(names);
+    if (!f.node.IsScalar()) fail(f.path, expected, describe(f.node));
+    const std::string& s = f.node.Scalar();
+    for (const char* n : names)
+      if (s == n) return s;
+    fail(f.path, expected, in_quotes(s));
+  }
+
+  // -- sections --------------------------------------------------------------------------------
+
+  void convert(const YAML::Node& root);
+
+private:
+  void materials(const Field& f);
+  void damping(const Field& f);
+  void particles(const Field& f, const std::string& scene_path);
+  void walls(const Field& f);
+  void effects(const Field& f);
+  void time_step(const Field& f);
+  void neighbour(const Field& f);
+  void stages(const Field& f);
+  Stage stage(const Field& f);
+  void outputs(const Field& f);
+  void check_fit(const MapView& particles) const;
+
+  LoadedScene& out_;
+  std::vector<std::string> overridden_;
+  std::optional<MapView> particles_view_;
+};
+
+MapView::MapView(Converter& conv, const Field& field, std::initializer_list<const char*> allowed)
+    : conv_(conv)
+    , path_(field.path) {
+  if (!field.node.IsMap()) conv.fail(path_, "a mapping", describe(field.node));
+  for (auto it = field.node.begin(); it != field.node.end(); ++it) {
+    const YAML::Node key = it->first; // a copy: `it->` yields a temporary proxy
+    if (!key.IsScalar()) {
+      conv.note(path_, key);
+      conv.fail(path_, "keys that are names (one of: " + join_names(allowed) + ")", describe(key));
+    }
+    const std::string& name = key.Scalar();
+    const std::string sub = join_path(path_, name);
+    conv.note(sub, key);
+    if (std::find_if(allowed.begin(), allowed.end(), [&](const char* a) { return name == a; }) ==
+        allowed.end())
+      conv.fail(sub, "one of: " + join_names(allowed), in_quotes(name));
+    for (const auto& e : entries_)
+      if (e.first == name) conv.fail(sub, "each key once", in_quotes(name) + " again");
+    entries_.emplace_back(name, it->second);
+  }
+}
+
+std::optional<Field> MapView::get(const std::string& key) const {
+  for (const auto& e : entries_)
+    if (e.first == key) return Field{e.second, join_path(path_, key)};
+  return std::nullopt;
+}
+
+Field MapView::require(const std::string& key) const {
+  auto f = get(key);
+  if (!f) conv_.fail(join_path(path_, key), "a value (the key is required)", "nothing");
+  return *f;
+}
+
+const auto positive = [](double v) { return v > 0.0; };
+const auto non_negative = [](double v) { return v >= 0.0; };
+
+void Converter::convert(const YAML::Node& root) {
+  Scene& s = out_.scene;
+  const MapView top(*this, Field{root, ""},
+                    {"name", "seed", "thickness", "materials", "damping", "particles", "walls",
+                     "effects", "time_step", "neighbour", "stages", "outputs"});
+
+  s.name = text(top.require("name"));
+  if (auto f = top.get("seed"))
+    s.seed =
+        integer_if<std::uint64_t>(*f, "a non-negative integer", [](std::uint64_t) { return true; });
+  if (auto f = top.get("thickness")) s.thickness = number_if(*f, "a number > 0 [m]", positive);
+  if (auto f = top.get("materials")) materials(*f);
+  if (auto f = top.get("effects")) effects(*f);
+  if (auto f = top.get("damping")) damping(*f);
+  walls(top.require("walls"));
+  particles(top.require("particles"), s.source_file);
+  if (auto f = top.get("time_step")) time_step(*f);
+  if (auto f = top.get("neighbour")) neighbour(*f);
+  stages(top.require("stages"));
+  if (auto f = top.get("outputs")) outputs(*f);
+
+  // Consistency between sections.
+  if (auto f = top.get("damping"); f && !s.effects.viscous_damping)
+    fail(f->path, "the viscous_damping effect to be declared", "no such effect");
+  if (s.particles.kind == ParticleSourceKind::generate) check_fit(*particles_view_);
+  if (std::isnan(s.neighbour.skin) && s.particles.kind == ParticleSourceKind::generate)
+    s.neighbour.skin = 0.2 * s.particles.d_min;
+}
+
+void Converter::materials(const Field& f) {
+  const MapView m(*this, f, {"particle", "wall"});
+  if (auto pf = m.get("particle")) {
+    ParticleMaterial& p = out_.scene.particle;
+    const MapView pm(*this, *pf,
+                     {"density", "kn", "ks", "kn_over_kun", "friction", "rolling_beta"});
+    if (auto x = pm.get("density")) p.density = number_if(*x, "a number > 0 [kg/m^3]", positive);
+    if (auto x = pm.get("kn")) p.kn = number_if(*x, "a number > 0 [N/m]", positive);
+    if (auto x = pm.get("ks")) p.ks = number_if(*x, "a number > 0 [N/m]", positive);
+    if (auto x = pm.get("kn_over_kun"))
+      p.kn_over_kun = number_if(*x, "a number in (0, 1]", [](double v) { return v > 0 && v <= 1; });
+    if (auto x = pm.get("friction")) p.friction = number_if(*x, "a number >= 0", non_negative);
+    if (auto x = pm.get("rolling_beta"))
+      p.rolling_beta = number_if(*x, "a number >= 0", non_negative);
+  }
+  if (auto wf = m.get("wall")) {
+    WallMaterial& w = out_.scene.wall;
+    const MapView wm(*this, *wf, {"kn", "ks", "friction"});
+    if (auto x = wm.get("kn")) w.kn = number_if(*x, "a number > 0 [N/m]", positive);
+    if (auto x = wm.get("ks")) w.ks = number_if(*x, "a number > 0 [N/m]", positive);
+    if (auto x = wm.get("friction")) w.friction = number_if(*x, "a number >= 0", non_negative);
+  }
+}
+
+void Converter::damping(const Field& f) {
+  Damping& d = out_.scene.damping;
+  const MapView m(*this, f, {"restitution", "calibration"});
+  if (auto x = m.get("restitution"))
+    d.restitution = number_if(*x, "a number in (0, 1]", [](double v) { return v > 0 && v <= 1; });
+  if (auto x = m.get("calibration"))
+    d.calibration = choice(*x, {"exact", "paper_eq25"}) == "exact"
+                        ? RestitutionCalibration::exact
+                        : RestitutionCalibration::paper_eq25;
+}
+
+void Converter::particles(const Field& f, const std::string& scene_path) {
+  ParticleSource& p = out_.scene.particles;
+  particles_view_.emplace(*this, f,
+                          std::initializer_list<const char*>{"source", "count", "diameter",
+                                                             "packing_fraction", "file",
+                                                             "snapshot"});
+  const MapView& m = *particles_view_;
+  const std::string source = choice(m.require("source"), {"generate", "csv", "snapshot"});
+  p.kind = source == "generate" ? ParticleSourceKind::generate
+           : source == "csv"    ? ParticleSourceKind::csv
+                                : ParticleSourceKind::snapshot;
+
+  const auto not_applicable = [&](const char* key, const char* applies_to) {
+    if (auto x = m.get(key))
+      fail(x->path,
+           std::string("no ") + key + " for source " + source + " (it applies to " + applies_to +
+               ")",
+           describe(x->node));
+  };
+
+  if (p.kind == ParticleSourceKind::generate) {
+    not_applicable("file", "sources csv and snapshot");
+    not_applicable("snapshot", "source snapshot");
+    p.count = static_cast<int>(integer_if<std::int64_t>(
+        m.require("count"), "an integer in [1, " + std::to_string(kMaxCount) + "]",
+        [](std::int64_t v) { return v >= 1 && v <= kMaxCount; }));
+    if (auto x = m.get("diameter")) {
+      const MapView d(*this, *x, {"min", "max"});
+      p.d_min = number_if(d.require("min"), "a number > 0 [m]", positive);
+      const Field max = d.require("max");
+      const double dmin = p.d_min;
+      p.d_max = number_if(max, "a number >= min (" + format_double(dmin) + ") [m]",
+                          [dmin](double v) { return v >= dmin; });
+    }
+    if (auto x = m.get("packing_fraction"))
+      p.packing_fraction =
+          number_if(*x, "a number in (0, 0.55]", [](double v) { return v > 0 && v <= 0.55; });
+    return;
+  }
+
+  not_applicable("count", "source generate");
+  not_applicable("diameter", "source generate");
+  not_applicable("packing_fraction", "source generate");
+  if (p.kind == ParticleSourceKind::csv) not_applicable("snapshot", "source snapshot");
+
+  const Field file = m.require("file");
+  const std::string given = text(file);
+  fs::path resolved(given);
+  if (resolved.is_relative()) resolved = fs::path(scene_path).parent_path() / resolved;
+  std::error_code ec;
+  const fs::path absolute = fs::absolute(resolved, ec);
+  if (!ec) resolved = absolute;
+  resolved = resolved.lexically_normal();
+  const fs::file_status st = fs::status(resolved, ec);
+  const auto bad_file = [&](const char* what) {
+    fail(file.path, "a readable file",
+         in_quotes(given) + " (" + what + ": " + printable(resolved.string(), 4096) + ")");
+  };
+  if (!fs::exists(st)) bad_file("no such file");
+  if (fs::is_directory(st)) bad_file("a directory");
+  if (!std::ifstream(resolved, std::ios::binary)) bad_file("unreadable");
+  p.file = resolved.string();
+
+  if (p.kind == ParticleSourceKind::snapshot)
+    if (auto x = m.get("snapshot"))
+      p.snapshot = static_cast<int>(integer_if<std::int64_t>(
+          *x, "an integer >= -1 (-1 = the last snapshot)",
+          [](std::int64_t v) { return v >= -1 && v <= std::numeric_limits<int>::max(); }));
+}
+
+void Converter::check_fit(const MapView& m) const {
+  const Scene& s = out_.scene;
+  const ParticleSource& p = s.particles;
+  const double area = (s.box.x_max - s.box.x_min) * (s.box.y_max - s.box.y_min);
+  const double mean_d2 = (p.d_min * p.d_min + p.d_min * p.d_max + p.d_max * p.d_max) / 3.0;
+  const double capacity = p.packing_fraction * area / (std::numbers::pi * mean_d2 / 4.0);
+  if (static_cast<double>(p.count) <= capacity) return;
+  const double n = std::isnan(capacity) ? 0.0 : std::floor(capacity);
+  fail(m.require("count").path,
+       "at most " + std::to_string(static_cast<std::int64_t>(n)) +
+           " disks to fit the walls at packing_fraction " + format_double(p.packing_fraction),
+       std::to_string(p.count));
+}
+
+void Converter::walls(const Field& f) {
+  Box& b = out_.scene.box;
+  const MapView m(*this, f, {"x_min", "x_max", "y_min", "y_max"});
+  const auto any = [](double) { return true; };
+  b.x_min = number_if(m.require("x_min"), "a number [m]", any);
+  const double x_min = b.x_min;
+  b.x_max = number_if(m.require("x_max"), "a number > x_min (" + format_double(x_min) + ") [m]",
+                      [x_min](double v) { return v > x_min; });
+  b.y_min = number_if(m.require("y_min"), "a number [m]", any);
+  const double y_min = b.y_min;
+  b.y_max = number_if(m.require("y_max"), "a number > y_min (" + format_double(y_min) + ") [m]",
+                      [y_min](double v) { return v > y_min; });
+}
+
+void Converter::effects(const Field& f) {
+  Effects& e = out_.scene.effects;
+  if (!f.node.IsSequence()) fail(f.path, "a list of effect names", describe(f.node));
+  e = Effects{false, false, false};
+  std::vector<std::string> seen;
+  for (std::size_t i = 0; i < f.node.size(); ++i) {
+    const Field item{f.node[i], join_path(f.path, std::to_string(i))};
+    note(item.path, item.node);
+    const std::string name = choice(item, {"contacts", "rolling_resistance", "viscous_damping"});
+    if (std::find(seen.begin(), seen.end(), name) != seen.end())
+      fail(item.path, "each effect listed once", in_quotes(name) + " again");
+    seen.push_back(name);
+    if (name == "contacts") e.contacts = true;
+    if (name == "rolling_resistance") e.rolling_resistance = true;
+    if (name == "viscous_damping") e.viscous_damping = true;
+  }
+  if (!e.contacts) {
+    std::string got = "[";
+    for (const auto& n : seen) got += (got.size() > 1 ? ", " : "") + n;
+    fail(f.path, "a list that contains contacts", got + "]");
+  }
+}
+
+void Converter::time_step(const Field& f) {
+  TimeStep& t = out_.scene.time_step;
+  const MapView m(*this, f, {"mode", "safety", "value"});
+  if (auto x = m.get("mode")) t.automatic = choice(*x, {"auto", "fixed"}) == "auto";
+  if (auto x = m.get("safety"))
+    t.safety = number_if(*x, "a number in (0, 1]", [](double v) { return v > 0 && v <= 1; });
+  const auto value = m.get("value");
+  if (t.automatic) {
+    if (value)
+      fail(value->path, "no value with mode auto (the step is computed; use mode: fixed)",
+           describe(value->node));
+    return;
+  }
+  const Field v = value ? *value : m.require("value");
+  t.fixed = number_if(v, "a number > 0 [s]", positive);
+}
+
+void Converter::neighbour(const Field& f) {
+  const MapView m(*this, f, {"skin"});
+  if (auto x = m.get("skin"))
+    out_.scene.neighbour.skin = number_if(*x, "a number > 0 [m]", positive);
+}
+
+void Converter::stages(const Field& f) {
+  auto& stages = out_.scene.stages;
+  if (!f.node.IsSequence()) fail(f.path, "a list of stages", describe(f.node));
+  if (f.node.size() == 0) fail(f.path, "at least one stage", "an empty list");
+  for (std::size_t i = 0; i < f.node.size(); ++i) {
+    const Field item{f.node[i], join_path(f.path, std::to_string(i))};
+    note(item.path, item.node);
+    Stage st = stage(item);
+    for (std::size_t j = 0; j < stages.size(); ++j)
+      if (stages[j].name == st.name)
+        fail(join_path(item.path, "name"),
+             "a unique stage name (stages." + std::to_string(j) + " has it already)",
+             in_quotes(st.name));
+    stages.push_back(std::move(st));
+  }
+}
+
+Stage Converter::stage(const Field& f) {
+  Stage st;
+  const MapView m(
+      *this, f, {"name", "kind", "wall_velocity", "local_damping", "friction", "end", "max_steps"});
+  st.name = text(m.require("name"));
+  if (auto x = m.get("kind"))
+    st.kind = choice(*x, {"move_walls", "relax"}) == "move_walls" ? StageKind::move_walls
+                                                                  : StageKind::relax;
+  if (auto x = m.get("wall_velocity")) {
+    if (st.kind == StageKind::relax)
+      fail(x->path, "no wall_velocity for a relax stage (its walls are fixed)", describe(x->node));
+    const MapView v(*this, *x, {"left", "right", "bottom", "top"});
+    const auto any = [](double) { return true; };
+    if (auto w = v.get("left")) st.wall_velocity[kLeft] = number_if(*w, "a number [m/s]", any);
+    if (auto w = v.get("right")) st.wall_velocity[kRight] = number_if(*w, "a number [m/s]", any);
+    if (auto w = v.get("bottom")) st.wall_velocity[kBottom] = number_if(*w, "a number [m/s]", any);
+    if (auto w = v.get("top")) st.wall_velocity[kTop] = number_if(*w, "a number [m/s]", any);
+  }
+  if (auto x = m.get("local_damping"))
+    st.local_damping =
+        number_if(*x, "a number in [0, 1)", [](double v) { return v >= 0 && v < 1; });
+  if (auto x = m.get("friction")) st.friction = number_if(*x, "a number >= 0", non_negative);
+  const auto end = m.get("end");
+  if (end) {
+    const MapView e(*this, *end,
+                    {"duration", "porosity", "unbalanced_force_ratio", "min_duration"});
+    if (auto x = e.get("duration")) st.end.duration = number_if(*x, "a number > 0 [s]", positive);
+    if (auto x = e.get("porosity"))
+      st.end.porosity =
+          number_if(*x, "a number in (0, 1)", [](double v) { return v > 0 && v < 1; });
+    if (auto x = e.get("unbalanced_force_ratio"))
+      st.end.unbalanced_force_ratio = number_if(*x, "a number > 0", positive);
+    if (auto x = e.get("min_duration"))
+      st.end.min_duration = number_if(*x, "a number >= 0 [s]", non_negative);
+  }
+  const std::string end_path = join_path(f.path, "end");
+  const std::string got = end ? "neither" : "no end";
+  if (st.kind == StageKind::move_walls && std::isnan(st.end.duration) &&
+      std::isnan(st.end.porosity))
+    fail(end_path, "duration or porosity for a move_walls stage", got);
+  if (st.kind == StageKind::relax && std::isnan(st.end.duration) &&
+      std::isnan(st.end.unbalanced_force_ratio))
+    fail(end_path, "unbalanced_force_ratio or duration for a relax stage", got);
+  if (auto x = m.get("max_steps"))
+    st.max_steps =
+        integer_if<std::int64_t>(*x, "an integer > 0", [](std::int64_t v) { return v > 0; });
+  return st;
+}
+
+void Converter::outputs(const Field& f) {
+  Outputs& o = out_.scene.outputs;
+  const MapView m(*this, f,
+                  {"series_every", "snapshot_every", "snapshot_at_stage_end", "snapshot_at_start"});
+  if (auto x = m.get("series_every"))
+    o.series_every = integer_if<std::int64_t>(*x, "an integer > 0 [steps]",
+                                              [](std::int64_t v) { return v > 0; });
+  if (auto x = m.get("snapshot_every"))
+    o.snapshot_every = integer_if<std::int64_t>(*x, "an integer >= 0 [steps] (0 = none)",
+                                                [](std::int64_t v) { return v >= 0; });
+  if (auto x = m.get("snapshot_at_stage_end")) o.snapshot_at_stage_end = boolean(*x);
+  if (auto x = m.get("snapshot_at_start")) o.snapshot_at_start = boolean(*x);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Emitting
+
+void emit_number(YAML::Emitter& e, const char* key, double v) {
+  e << YAML::Key << key << YAML::Value << format_double(v);
+}
+
+void emit_integer(YAML::Emitter& e, const char* key, std::int64_t v) {
+  e << YAML::Key << key << YAML::Value << std::to_string(v);
+}
+
+} // namespace
+
+void LoadedScene::fail(const std::string& key_path, const std::string& expected,
+                       const std::string& got) const {
+  std::string p = key_path;
+  for (;;) {
+    if (const auto it = lines.find(p); it != lines.end()) {
+      if (it->second > 0) throw_at(scene.source_file, it->second, key_path, expected, got);
+      throw_at(kOverrideFile, 0, key_path, expected, got);
+    }
+    if (p.empty()) break;
+    const auto dot = p.rfind('.');
+    p = dot == std::string::npos ? std::string() : p.substr(0, dot);
+  }
+  throw_at(scene.source_file, -1, key_path, expected, got);
+}
+
+LoadedScene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  LoadedScene out;
+  out.scene.source_file = path;
+  YAML::Node root = parse_scene_text(path, read_scene_text(path));
+  out.lines[""] = root.Mark().is_null() ? 1 : root.Mark().line + 1;
+  std::vector<std::string> overridden;
+  for (const auto& o : overrides) overridden.push_back(apply_override(root, o));
+  try {
+    Converter(out, std::move(overridden)).convert(root);
+  } catch (const YAML::Exception& e) { // not expected: every access is checked first
+    throw_at(path, e.mark.is_null() ? 1 : e.mark.line + 1, "", "a valid scene", in_quotes(e.msg));
+  }
+  return out;
+}
+
+std::string emit_resolved_yaml(const Scene& s) {
+  using YAML::BeginMap, YAML::EndMap, YAML::Key, YAML::Value;
+  YAML::Emitter e;
+  e << YAML::Comment("mhdem scene, every default filled in (from " +
+                     printable(s.source_file, 4096) + ")");
+  e << BeginMap;
+  e << Key << "name" << Value << YAML::DoubleQuoted << s.name;
+  e << Key << "seed" << Value << std::to_string(s.seed);
+  emit_number(e, "thickness", s.thickness);
+
+  e << Key << "materials" << Value << BeginMap;
+  e << Key << "particle" << Value << BeginMap;
+  emit_number(e, "density", s.particle.density);
+  emit_number(e, "kn", s.particle.kn);
+  emit_number(e, "ks", s.particle.ks);
+  emit_number(e, "kn_over_kun", s.particle.kn_over_kun);
+  emit_number(e, "friction", s.particle.friction);
+  emit_number(e, "rolling_beta", s.particle.rolling_beta);
+  e << EndMap;
+  e << Key << "wall" << Value << BeginMap;
+  emit_number(e, "kn", s.wall.kn);
+  emit_number(e, "ks", s.wall.ks);
+  emit_number(e, "friction", s.wall.friction);
+  e << EndMap << EndMap;
+
+  // A damping block requires the viscous_damping effect; without it the block is not applicable.
+  if (s.effects.viscous_damping) {
+    e << Key << "damping" << Value << BeginMap;
+    emit_number(e, "restitution", s.damping.restitution);
+    e << Key << "calibration" << Value
+      << (s.damping.calibration == RestitutionCalibration::exact ? "exact" : "paper_eq25");
+    e << EndMap;
+  }
+
+  const ParticleSource& p = s.particles;
+  e << Key << "particles" << Value << BeginMap;
+  switch (p.kind) {
+  case ParticleSourceKind::generate:
+    e << Key << "source" << Value << "generate";
+    emit_integer(e, "count", p.count);
+    e << Key << "diameter" << Value << YAML::Flow << BeginMap;
+    emit_number(e, "min", p.d_min);
+    emit_number(e, "max", p.d_max);
+    e << EndMap;
+    emit_number(e, "packing_fraction", p.packing_fraction);
+    break;
+  case ParticleSourceKind::csv:
+    e << Key << "source" << Value << "csv";
+    e << Key << "file" << Value << YAML::DoubleQuoted << p.file;
+    break;
+  case ParticleSourceKind::snapshot:
+    e << Key << "source" << Value << "snapshot";
+    e << Key << "file" << Value << YAML::DoubleQuoted << p.file;
+    emit_integer(e, "snapshot", p.snapshot);
+    break;
+  }
+  e << EndMap;
+
+  e << Key << "walls" << Value << BeginMap;
+  emit_number(e, "x_min", s.box.x_min);
+  emit_number(e, "x_max", s.box.x_max);
+  emit_number(e, "y_min", s.box.y_min);
+  emit_number(e, "y_max", s.box.y_max);
+  e << EndMap;
+
+  e << Key << "effects" << Value << YAML::Flow << YAML::BeginSeq;
+  if (s.effects.contacts) e << "contacts";
+  if (s.effects.rolling_resistance) e << "rolling_resistance";
+  if (s.effects.viscous_damping) e << "viscous_damping";
+  e << YAML::EndSeq;
+
+  e << Key << "time_step" << Value << BeginMap;
+  e << Key << "mode" << Value << (s.time_step.automatic ? "auto" : "fixed");
+  emit_number(e, "safety", s.time_step.safety);
+  if (!s.time_step.automatic && !std::isnan(s.time_step.fixed))
+    emit_number(e, "value", s.time_step.fixed);
+  e << EndMap;
+
+  if (!std::isnan(s.neighbour.skin)) {
+    e << Key << "neighbour" << Value << BeginMap;
+    emit_number(e, "skin", s.neighbour.skin);
+    e << EndMap;
+  }
+
+  e << Key << "stages" << Value << YAML::BeginSeq;
+  for (const Stage& st : s.stages) {
+    e << BeginMap;
+    e << Key << "name" << Value << YAML::DoubleQuoted << st.name;
+    e << Key << "kind" << Value << (st.kind == StageKind::move_walls ? "move_walls" : "relax");
+    if (st.kind == StageKind::move_walls) {
+      e << Key << "wall_velocity" << Value << YAML::Flow << BeginMap;
+      emit_number(e, "left", st.wall_velocity[kLeft]);
+      emit_number(e, "right", st.wall_velocity[kRight]);
+      emit_number(e, "bottom", st.wall_velocity[kBottom]);
+      emit_number(e, "top", st.wall_velocity[kTop]);
+      e << EndMap;
+    }
+    emit_number(e, "local_damping", st.local_damping);
+    if (!std::isnan(st.friction)) emit_number(e, "friction", st.friction);
+    e << Key << "end" << Value << BeginMap;
+    if (!std::isnan(st.end.duration)) emit_number(e, "duration", st.end.duration);
+    if (!std::isnan(st.end.porosity)) emit_number(e, "porosity", st.end.porosity);
+    if (!std::isnan(st.end.unbalanced_force_ratio))
+      emit_number(e, "unbalanced_force_ratio", st.end.unbalanced_force_ratio);
+    emit_number(e, "min_duration", st.end.min_duration);
+    e << EndMap;
+    emit_integer(e, "max_steps", st.max_steps);
+    e << EndMap;
+  }
+  e << YAML::EndSeq;
+
+  e << Key << "outputs" << Value << BeginMap;
+  emit_integer(e, "series_every", s.outputs.series_every);
+  emit_integer(e, "snapshot_every", s.outputs.snapshot_every);
+  e << Key << "snapshot_at_stage_end" << Value
+    << (s.outputs.snapshot_at_stage_end ? "true" : "false");
+  e << Key << "snapshot_at_start" << Value << (s.outputs.snapshot_at_start ? "true" : "false");
+  e << EndMap;
+
+  e << EndMap;
+  if (!e.good()) throw std::runtime_error("emit_resolved_yaml: " + e.GetLastError());
+  return std::string(e.c_str()) + "\n";
+}
+
+} // namespace mhdem::io

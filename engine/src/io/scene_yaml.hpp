@@ -1,6 +1,7 @@
 #pragma once
 // YAML scene files -> validated mhdem::Scene. The only place in the project that knows YAML
-// scene syntax. Every error is a ConfigError with one line "FILE:LINE: key.path: expected ..., got ...".
+// scene syntax. Every error is a ConfigError with one line "FILE:LINE: key.path: expected ..., got
+// ...".
 
 #include <map>
 #include <string>
@@ -12,7 +13,8 @@ namespace mhdem::io {
 
 struct LoadedScene {
   Scene scene;
-  std::map<std::string, int> lines; // key path ("stages.0.end.duration") -> 1-based line in the file
+  std::map<std::string, int>
+      lines; // key path ("stages.0.end.duration") -> 1-based line in the file
 
   // Throws ConfigError located at key_path (or its nearest ancestor that has a line).
   [[noreturn]] void fail(const std::string& key_path, const std::string& expected,

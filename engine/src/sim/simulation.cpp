@@ -1,1 +1,331 @@
-// in progress
+#include "sim/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "contact/restitution.hpp"
+#include "core/cell_grid.hpp"
+#include "core/timestep.hpp"
+
+namespace mhdem {
+
+namespace {
+
+contact::ContactParameters resolve_parameters(const Scene& s) {
+  contact::ContactParameters k;
+  k.kn = s.particle.kn;
+  k.kun = s.particle.kn / s.particle.kn_over_kun;
+  k.ks = s.particle.ks;
+  k.friction = s.particle.friction;
+  k.rolling_beta = s.particle.rolling_beta;
+  k.damping_ratio =
+      s.effects.viscous_damping ? contact::damping_ratio(s.damping, s.particle.kn_over_kun) : 0.0;
+  k.wall_kn = s.wall.kn;
+  k.wall_ks = s.wall.ks;
+  k.wall_friction = s.wall.friction;
+  return k;
+}
+
+} // namespace
+
+Simulation::Simulation(const Scene& scene, const InitialParticles& init)
+    : walls(Walls::from_box(scene.box))
+    , lz_(scene.thickness)
+    , safety_(scene.time_step.safety)
+    , automatic_(scene.time_step.automatic)
+    , rolling_(scene.effects.rolling_resistance)
+    , params_(resolve_parameters(scene))
+    , pipeline_(scene::build_pipeline(scene.effects)) {
+  const std::size_t n = init.size();
+  particles.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    particles.x[k] = init.x[k];
+    particles.y[k] = init.y[k];
+    particles.r[k] = init.r[k];
+  }
+  // Store disks cell by cell for memory locality; ids keep the input order for outputs.
+  const std::vector<std::int32_t> order = spatial_order(particles);
+  ParticleSet sorted;
+  sorted.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t src = static_cast<std::size_t>(order[k]);
+    sorted.id[k] = static_cast<std::int64_t>(src);
+    sorted.x[k] = init.x[src];
+    sorted.y[k] = init.y[src];
+    sorted.r[k] = init.r[src];
+    if (!init.vx.empty()) sorted.vx[k] = init.vx[src];
+    if (!init.vy.empty()) sorted.vy[k] = init.vy[src];
+    if (!init.omega.empty()) sorted.omega[k] = init.omega[src];
+    sorted.set_mass_properties(k, scene.particle.density, lz_);
+  }
+  particles = std::move(sorted);
+
+  double r_min = particles.size() ? particles.r[0] : 0.0;
+  for (double r : particles.r) r_min = std::min(r_min, r);
+  skin_ = std::isnan(scene.neighbour.skin) ? 0.4 * r_min : scene.neighbour.skin;
+
+  rebuild_neighbours();
+  compute_forces();
+  dt_ = scene.time_step.automatic ? automatic_time_step() : scene.time_step.fixed;
+}
+
+void Simulation::rebuild_neighbours() {
+  NeighbourPairs np = find_neighbour_pairs(particles, skin_);
+  pairs.rebuild(std::move(np.i), std::move(np.j), particles.size());
+  auto candidates = find_wall_candidates(particles, walls, skin_);
+  for (int w = 0; w < kWallCount; ++w) wall_contacts[w].rebuild(std::move(candidates[w]));
+  x_at_build_ = particles.x;
+  y_at_build_ = particles.y;
+  wall_at_build_ = walls.position;
+  ++rebuild_count;
+}
+
+bool Simulation::neighbours_stale() const {
+  const double limit2 = 0.25 * skin_ * skin_; // half the skin, squared
+  for (int w = 0; w < kWallCount; ++w)
+    if (std::abs(walls.position[w] - wall_at_build_[w]) > 0.5 * skin_) return true;
+  const std::int64_t n = static_cast<std::int64_t>(particles.size());
+  bool stale = false;
+#pragma omp parallel for reduction(|| : stale) schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const double dx = particles.x[i] - x_at_build_[i], dy = particles.y[i] - y_at_build_[i];
+    stale = stale || (dx * dx + dy * dy > limit2);
+  }
+  return stale;
+}
+
+void Simulation::compute_forces() {
+  const contact::PairForceArgs args{&particles, &pairs, &params_, dt_};
+#pragma omp parallel
+  {
+    pipeline_.pair_kernel(args);
+    contact::gather_pair_forces(particles, pairs); // omp for: implicit barrier before
+  }
+  pipeline_.wall_kernel(particles, walls, wall_contacts.data(), params_, dt_);
+}
+
+void Simulation::step() {
+  ParticleSet& p = particles;
+  const std::int64_t n = static_cast<std::int64_t>(p.size());
+  const double h = 0.5 * dt_;
+  const double alpha = local_damping_;
+  // Velocity Verlet: half kick, drift (the forces of the previous step are the current ones).
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    p.vx[i] += h * p.fx[i] * p.inv_mass[i];
+    p.vy[i] += h * p.fy[i] * p.inv_mass[i];
+    p.omega[i] += h * p.torque[i] * p.inv_inertia[i];
+    p.x[i] += dt_ * p.vx[i];
+    p.y[i] += dt_ * p.vy[i];
+  }
+  for (int w = 0; w < kWallCount; ++w) walls.position[w] += dt_ * walls.velocity[w];
+  time += dt_;
+  ++step_count;
+  const bool rebuilt = neighbours_stale();
+  if (rebuilt) rebuild_neighbours();
+  compute_forces();
+  if (alpha > 0.0) {
+    // Non-viscous local damping: each force component reduced by alpha|F| against the velocity.
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) {
+      p.fx[i] -= alpha * std::abs(p.fx[i]) * ((p.vx[i] > 0.0) - (p.vx[i] < 0.0));
+      p.fy[i] -= alpha * std::abs(p.fy[i]) * ((p.vy[i] > 0.0) - (p.vy[i] < 0.0));
+      p.torque[i] -= alpha * std::abs(p.torque[i]) * ((p.omega[i] > 0.0) - (p.omega[i] < 0.0));
+    }
+  }
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    p.vx[i] += h * p.fx[i] * p.inv_mass[i];
+    p.vy[i] += h * p.fy[i] * p.inv_mass[i];
+    p.omega[i] += h * p.torque[i] * p.inv_inertia[i];
+  }
+  // The contact network changes between rebuilds only within the skin: re-derive the automatic
+  // step there, between two complete steps (velocity Verlet needs one dt per step).
+  if (rebuilt && automatic_) dt_ = automatic_time_step();
+}
+
+double Simulation::characteristic_time() const {
+  DiskStiffness s;
+  s.translational.assign(particles.size(), 0.0);
+  s.rotational.assign(particles.size(), 0.0);
+  const double kmax = std::max(params_.kun, params_.ks);
+  const bool rolling = rolling_;
+  for (std::size_t q = 0; q < pairs.size(); ++q) {
+    const std::int32_t i = pairs.i[q], j = pairs.j[q];
+    const double dx = particles.x[j] - particles.x[i], dy = particles.y[j] - particles.y[i];
+    const double rs = particles.r[i] + particles.r[j];
+    if (dx * dx + dy * dy >= rs * rs) continue;
+    const double kr =
+        rolling ? contact::rolling_stiffness(params_.kn, params_.rolling_beta,
+                                             contact::common_radius(particles.r[i], particles.r[j]))
+                : 0.0;
+    s.translational[i] += kmax;
+    s.translational[j] += kmax;
+    s.rotational[i] += params_.ks * particles.r[i] * particles.r[i] + kr;
+    s.rotational[j] += params_.ks * particles.r[j] * particles.r[j] + kr;
+  }
+  const double kwall = std::max(params_.wall_kn, params_.wall_friction > 0 ? params_.wall_ks : 0);
+  for (int w = 0; w < kWallCount; ++w)
+    for (const std::int32_t i : wall_contacts[w].particle) {
+      const double centre = kWallIsVertical[w] ? particles.x[i] : particles.y[i];
+      if (particles.r[i] - kWallInwardSign[w] * (centre - walls.position[w]) > 0.0) {
+        s.translational[i] += kwall;
+        if (params_.wall_friction > 0.0)
+          s.rotational[i] += params_.wall_ks * particles.r[i] * particles.r[i];
+      }
+    }
+  // A free disk is treated as if it had one particle contact (it may meet one any time).
+  double r_typ = particles.size() ? particles.r[0] : 0.0;
+  for (double r : particles.r) r_typ = std::min(r_typ, r);
+  return mhdem::characteristic_time(particles, s, std::max(kmax, kwall),
+                                    params_.ks * r_typ * r_typ);
+}
+
+double Simulation::automatic_time_step() const {
+  return safety_ * characteristic_time();
+}
+
+double Simulation::kinetic_energy() const {
+  double e = 0.0;
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    const double v2 = particles.vx[i] * particles.vx[i] + particles.vy[i] * particles.vy[i];
+    e += 0.5 * particles.mass[i] * v2 +
+         0.5 * particles.omega[i] * particles.omega[i] / particles.inv_inertia[i];
+  }
+  return e;
+}
+
+double Simulation::elastic_energy() const {
+  double e = 0.0;
+  const bool rolling = rolling_;
+  for (std::size_t q = 0; q < pairs.size(); ++q) {
+    const std::int32_t i = pairs.i[q], j = pairs.j[q];
+    const double dx = particles.x[j] - particles.x[i], dy = particles.y[j] - particles.y[i];
+    const double overlap = particles.r[i] + particles.r[j] - std::sqrt(dx * dx + dy * dy);
+    if (overlap <= 0.0) continue;
+    const double dmax = std::max(pairs.history.delta_max[q], overlap);
+    const double delta0 = dmax * (1.0 - params_.kn / params_.kun);
+    const double stretch = std::max(0.0, overlap - delta0);
+    e += 0.5 * params_.kun * stretch * stretch;
+    const double fs = pairs.history.shear_force[q];
+    e += 0.5 * fs * fs / params_.ks;
+    if (rolling) {
+      const double km = contact::rolling_stiffness(
+          params_.kn, params_.rolling_beta, contact::common_radius(particles.r[i], particles.r[j]));
+      const double m = pairs.history.rolling_moment[q];
+      e += 0.5 * m * m / km;
+    }
+  }
+  for (int w = 0; w < kWallCount; ++w)
+    for (std::int32_t i : wall_contacts[w].particle) {
+      const double centre = kWallIsVertical[w] ? particles.x[i] : particles.y[i];
+      const double overlap = particles.r[i] - kWallInwardSign[w] * (centre - walls.position[w]);
+      if (overlap > 0.0) e += 0.5 * params_.wall_kn * overlap * overlap;
+    }
+  return e;
+}
+
+double Simulation::solid_area() const {
+  double a = 0.0;
+  for (double r : particles.r) a += r * r;
+  return std::numbers::pi * a;
+}
+
+double Simulation::unbalanced_force_ratio() const {
+  double net = 0.0, contact_sum = 0.0;
+  std::int64_t contacts = 0;
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    net += std::hypot(particles.fx[i], particles.fy[i]);
+  for (std::size_t q = 0; q < pairs.size(); ++q)
+    if (pairs.normal_force[q] > 0.0) {
+      contact_sum += std::hypot(pairs.normal_force[q], pairs.shear_force_total[q]);
+      ++contacts;
+    }
+  for (const auto& wc : wall_contacts)
+    for (std::size_t q = 0; q < wc.particle.size(); ++q)
+      if (wc.normal_force[q] > 0.0) {
+        contact_sum += std::hypot(wc.normal_force[q], wc.shear_force_total[q]);
+        ++contacts;
+      }
+  if (contacts == 0 || particles.size() == 0) return net > 0.0 ? 1.0 : 0.0;
+  return (net / static_cast<double>(particles.size())) /
+         (contact_sum / static_cast<double>(contacts));
+}
+
+std::int64_t Simulation::contact_count() const {
+  return pairs.active_count();
+}
+
+std::int64_t Simulation::wall_contact_count() const {
+  std::int64_t n = 0;
+  for (const auto& wc : wall_contacts)
+    for (double f : wc.normal_force) n += f > 0.0 ? 1 : 0;
+  return n;
+}
+
+Snapshot Simulation::snapshot(const std::string& label, const std::string& stage) const {
+  Snapshot s;
+  s.label = label;
+  s.stage = stage;
+  s.time = time;
+  s.step = step_count;
+  const std::size_t n = particles.size();
+  std::vector<std::size_t> slot_of_id(n);
+  for (std::size_t k = 0; k < n; ++k) slot_of_id[static_cast<std::size_t>(particles.id[k])] = k;
+  ParticleSnapshot& ps = s.particles;
+  for (auto* v : {&ps.x, &ps.y, &ps.r, &ps.vx, &ps.vy, &ps.omega, &ps.fx, &ps.fy, &ps.torque})
+    v->resize(n);
+  ps.id.resize(n);
+  for (std::size_t id = 0; id < n; ++id) {
+    const std::size_t k = slot_of_id[id];
+    ps.id[id] = static_cast<std::int64_t>(id);
+    ps.x[id] = particles.x[k];
+    ps.y[id] = particles.y[k];
+    ps.r[id] = particles.r[k];
+    ps.vx[id] = particles.vx[k];
+    ps.vy[id] = particles.vy[k];
+    ps.omega[id] = particles.omega[k];
+    ps.fx[id] = particles.fx[k];
+    ps.fy[id] = particles.fy[k];
+    ps.torque[id] = particles.torque[k];
+  }
+  ContactSnapshot& cs = s.contacts;
+  auto push = [&](std::int64_t i, std::int64_t j, double fn, double fs, double m, double ov,
+                  double nx, double ny) {
+    cs.i.push_back(i);
+    cs.j.push_back(j);
+    cs.fn.push_back(fn);
+    cs.fs.push_back(fs);
+    cs.moment.push_back(m);
+    cs.overlap.push_back(ov);
+    cs.nx.push_back(nx);
+    cs.ny.push_back(ny);
+  };
+  for (std::size_t q = 0; q < pairs.size(); ++q) {
+    if (pairs.normal_force[q] == 0.0 && pairs.shear_force_total[q] == 0.0) continue;
+    const std::int32_t i = pairs.i[q], j = pairs.j[q];
+    const double dx = particles.x[j] - particles.x[i], dy = particles.y[j] - particles.y[i];
+    const double d = std::sqrt(dx * dx + dy * dy);
+    push(particles.id[i], particles.id[j], pairs.normal_force[q], pairs.shear_force_total[q],
+         pairs.moment_total[q], particles.r[i] + particles.r[j] - d, dx / d, dy / d);
+  }
+  for (int w = 0; w < kWallCount; ++w) {
+    const auto& wc = wall_contacts[w];
+    for (std::size_t q = 0; q < wc.particle.size(); ++q) {
+      if (wc.normal_force[q] == 0.0) continue;
+      const std::int32_t i = wc.particle[q];
+      const double centre = kWallIsVertical[w] ? particles.x[i] : particles.y[i];
+      const double ov = particles.r[i] - kWallInwardSign[w] * (centre - walls.position[w]);
+      const double nx = kWallIsVertical[w] ? -kWallInwardSign[w] : 0.0;
+      const double ny = kWallIsVertical[w] ? 0.0 : -kWallInwardSign[w];
+      push(particles.id[i], -1 - w, wc.normal_force[q], wc.shear_force_total[q], 0.0, ov, nx, ny);
+    }
+  }
+  s.walls.position = walls.position;
+  s.walls.velocity = walls.velocity;
+  s.walls.force = walls.force;
+  return s;
+}
+
+} // namespace mhdem

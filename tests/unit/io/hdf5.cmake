@@ -1,0 +1,23 @@
+# HDF5 results: writer/reader round trip, atomicity, errors; and a fixture file read by h5py and
+# by `mhdem info`.
+add_executable(test_io_hdf5 ${CMAKE_CURRENT_SOURCE_DIR}/test_hdf5_roundtrip.cpp)
+target_link_libraries(test_io_hdf5 PRIVATE mhdem_io GTest::gtest_main)
+gtest_discover_tests(test_io_hdf5)
+
+# A deterministic result file whose contents check_h5py.py knows.
+add_executable(write_fixture_result ${CMAKE_CURRENT_SOURCE_DIR}/write_fixture_result.cpp)
+target_link_libraries(write_fixture_result PRIVATE mhdem_io)
+
+set(MHDEM_H5_FIXTURE ${CMAKE_CURRENT_BINARY_DIR}/fixture.h5)
+add_test(NAME hdf5_fixture_write COMMAND write_fixture_result ${MHDEM_H5_FIXTURE})
+set_tests_properties(hdf5_fixture_write PROPERTIES FIXTURES_SETUP h5fixture)
+
+add_test(NAME hdf5_read_by_h5py
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_h5py.py ${MHDEM_H5_FIXTURE})
+set_tests_properties(hdf5_read_by_h5py PROPERTIES FIXTURES_REQUIRED h5fixture)
+
+# Needs the CLI's `info` subcommand (prints io::describe_result). One regex spanning a series line
+# and a snapshot line (CMake's `.` also matches newlines).
+add_test(NAME cli_info_fixture COMMAND $<TARGET_FILE:mhdem> info ${MHDEM_H5_FIXTURE})
+set_tests_properties(cli_info_fixture PROPERTIES FIXTURES_REQUIRED h5fixture
+  PASS_REGULAR_EXPRESSION "wall_force_top +\\[N\\] +1500 rows.*\n +1 +label end:compress +stage compress +time 1\\.5 s +step 1500 +3 particles +2 contacts")

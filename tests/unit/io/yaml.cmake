@@ -1,0 +1,24 @@
+# YAML scene and particle CSV loaders (engine/src/io/scene_yaml.cpp, particle_csv.cpp).
+
+add_executable(test_io_yaml
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_scene_yaml.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_particle_csv.cpp
+)
+target_link_libraries(test_io_yaml PRIVATE mhdem_io GTest::gtest_main)
+target_compile_definitions(test_io_yaml PRIVATE
+  MHDEM_IO_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+gtest_discover_tests(test_io_yaml TEST_PREFIX "io_yaml." DISCOVERY_TIMEOUT 30)
+
+# Each bad scene must make `mhdem check` exit with code 2 and name the key path given in the
+# file's first line, "# expect: key.path". Adding a case is adding a file (CONFIGURE_DEPENDS).
+file(GLOB _mhdem_bad_scenes CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad_scenes/*.yaml)
+foreach(_scene IN LISTS _mhdem_bad_scenes)
+  get_filename_component(_stem ${_scene} NAME_WE)
+  file(STRINGS ${_scene} _first LIMIT_COUNT 1)
+  if(NOT _first MATCHES "^# expect: (.+)$")
+    message(FATAL_ERROR "${_scene}: the first line must be '# expect: key.path'")
+  endif()
+  add_test(NAME cli_bad_scene_${_stem}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit2.sh "${CMAKE_MATCH_1}"
+            $<TARGET_FILE:mhdem> check ${_scene})
+endforeach()

@@ -1,0 +1,54 @@
+#pragma once
+// Neighbour pairs (gap < skin) with the spring history of each pair, kept across neighbour-list
+// rebuilds. Pairs are sorted by (i, j), i < j, so a rebuild merges old history in linear time.
+
+#include <cstdint>
+#include <vector>
+
+namespace mhdem::contact {
+
+struct PairHistory {
+  std::vector<double> shear_force;    // F_s^p spring part [N]
+  std::vector<double> rolling_moment; // M^p spring part [N*m]
+  std::vector<double> delta_max;      // largest overlap this contact episode [m]
+};
+
+class ContactStore {
+public:
+  // Per pair: storage indices (i < j) and history.
+  std::vector<std::int32_t> i, j;
+  PairHistory history;
+
+  // Per pair, written by the force pass every step.
+  std::vector<double> force_x, force_y;   // force on i [N] (j gets the opposite)
+  std::vector<double> torque_i, torque_j; // [N*m]
+  std::vector<double> normal_force;       // total, compression + [N]
+  std::vector<double> shear_force_total;  // spring + dashpot [N]
+  std::vector<double> moment_total;       // rolling spring + dashpot [N*m]
+
+  // Per particle, the pairs that touch it (CSR): entries encode pair*2 + (0 for i side, 1 for j).
+  std::vector<std::int32_t> pairs_of_particle_offset, pairs_of_particle;
+
+  std::size_t size() const { return i.size(); }
+
+  // Replaces the pair list (sorted by (i, j)); pairs present before keep their history.
+  void rebuild(std::vector<std::int32_t> new_i, std::vector<std::int32_t> new_j,
+               std::size_t particle_count);
+
+  std::int64_t active_count() const; // pairs with non-zero normal force or overlap history
+
+private:
+  void build_particle_index(std::size_t particle_count);
+};
+
+// Disk–wall candidates of one wall (particles within r + skin), sorted, with shear history.
+struct WallContacts {
+  std::vector<std::int32_t> particle;
+  std::vector<double> shear_force;
+  std::vector<double> normal_force; // total, written every step
+  std::vector<double> shear_force_total;
+
+  void rebuild(std::vector<std::int32_t> new_particles);
+};
+
+} // namespace mhdem::contact

@@ -1,0 +1,26 @@
+#pragma once
+// The passes a step runs, chosen once from the scene's declared effects (architecture.md,
+// "only the effects a scene calls for"). The force kernels are template instantiations, so no
+// per-contact branch on flags remains.
+
+#include <string>
+#include <vector>
+
+#include "contact/pair_forces.hpp"
+#include "mhdem/scene.hpp"
+
+namespace mhdem::scene {
+
+using PairKernel = void (*)(const contact::PairForceArgs&);
+using WallKernel = void (*)(ParticleSet&, Walls&, contact::WallContacts*,
+                            const contact::ContactParameters&, double);
+
+struct StepPipeline {
+  std::vector<std::string> passes; // in execution order, for tests and timings
+  PairKernel pair_kernel = nullptr;
+  WallKernel wall_kernel = nullptr;
+};
+
+StepPipeline build_pipeline(const Effects& effects);
+
+} // namespace mhdem::scene

@@ -1,0 +1,6 @@
+# expect: particles.count
+name: count with a fraction
+particles: {source: generate, count: 12.5}
+walls: {x_min: 0.0, x_max: 0.1, y_min: 0.0, y_max: 0.2}
+stages:
+  - {name: settle, kind: relax, end: {unbalanced_force_ratio: 1.0e-3}}

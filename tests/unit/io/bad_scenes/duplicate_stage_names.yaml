@@ -1,0 +1,11 @@
+# expect: stages.1.name
+name: two stages with one name
+particles: {source: generate, count: 100}
+walls: {x_min: 0.0, x_max: 0.1, y_min: 0.0, y_max: 0.2}
+stages:
+  - name: settle
+    kind: relax
+    end: {unbalanced_force_ratio: 1.0e-3}
+  - name: settle
+    kind: relax
+    end: {duration: 0.1}

@@ -1,0 +1,5 @@
+# expect: stages
+name: an empty stage list
+particles: {source: generate, count: 100}
+walls: {x_min: 0.0, x_max: 0.1, y_min: 0.0, y_max: 0.2}
+stages: []

@@ -1,0 +1,6 @@
+# expect: particles.file
+name: file is not applicable to generate
+particles: {source: generate, count: 100, file: ../data_yaml/packing.csv}
+walls: {x_min: 0.0, x_max: 0.1, y_min: 0.0, y_max: 0.2}
+stages:
+  - {name: settle, kind: relax, end: {unbalanced_force_ratio: 1.0e-3}}

@@ -1,0 +1,4 @@
+# expect: stages
+name: no stages key
+particles: {source: generate, count: 100}
+walls: {x_min: 0.0, x_max: 0.1, y_min: 0.0, y_max: 0.2}

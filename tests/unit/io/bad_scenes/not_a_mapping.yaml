@@ -1,0 +1,2 @@
+# expect: (document)
+- name: a list at the top level

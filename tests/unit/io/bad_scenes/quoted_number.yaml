@@ -1,0 +1,6 @@
+# expect: stages.0.max_steps
+name: a quoted string where an integer is expected
+particles: {source: generate, count: 10}
+walls: {x_min: 0.0, x_max: 0.1, y_min: 0.0, y_max: 0.2}
+stages:
+  - {name: settle, kind: relax, end: {unbalanced_force_ratio: 1.0e-3}, max_steps: "1000"}

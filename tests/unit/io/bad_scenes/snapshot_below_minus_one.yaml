@@ -1,0 +1,6 @@
+# expect: particles.snapshot
+name: snapshot index below -1
+particles: {source: snapshot, file: ../data_yaml/packing.csv, snapshot: -2}
+walls: {x_min: 0.0, x_max: 0.1, y_min: 0.0, y_max: 0.2}
+stages:
+  - {name: settle, kind: relax, end: {unbalanced_force_ratio: 1.0e-3}}

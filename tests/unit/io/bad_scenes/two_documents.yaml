@@ -1,0 +1,4 @@
+# expect: (document)
+name: first
+---
+name: second

@@ -1,0 +1,6 @@
+# expect: walls.y_max
+name: y_max below y_min
+particles: {source: generate, count: 10}
+walls: {x_min: 0.0, x_max: 0.1, y_min: 0.2, y_max: 0.0}
+stages:
+  - {name: settle, kind: relax, end: {unbalanced_force_ratio: 1.0e-3}}

@@ -1,0 +1,207 @@
+#!/usr/bin/python3
+"""Checks with h5py that the fixture written by write_fixture_result.cpp follows
+docs/output-schema.md. Usage: check_h5py.py fixture.h5. Exits 1 with one message per mismatch."""
+
+import sys
+
+import h5py
+import numpy as np
+
+FAILURES = []
+
+
+def check(condition, message):
+    if not condition:
+        FAILURES.append(message)
+    return condition
+
+
+def equal(where, got, expected):
+    return check(got == expected, f"{where}: expected {expected!r}, got {got!r}")
+
+
+def text(value):
+    return value.decode("utf-8") if isinstance(value, bytes) else value
+
+
+def same_array(where, got, expected, dtype):
+    got = np.asarray(got)
+    expected = np.asarray(expected, dtype=dtype)
+    if not check(got.dtype == np.dtype(dtype), f"{where}: expected dtype {dtype}, got {got.dtype}"):
+        return
+    if not check(got.shape == expected.shape,
+                 f"{where}: expected shape {expected.shape}, got {got.shape}"):
+        return
+    # Bitwise: the writer must store exactly the doubles it was given.
+    check(got.tobytes() == expected.tobytes(),
+          f"{where}: values differ: expected {expected.tolist()}, got {got.tolist()}")
+
+
+def check_compressed(where, ds, chunk):
+    equal(f"{where}.compression", ds.compression, "gzip")
+    equal(f"{where}.compression_opts", ds.compression_opts, 4)
+    equal(f"{where}.shuffle", ds.shuffle, True)
+    equal(f"{where}.chunks", ds.chunks, (chunk,))
+
+
+def check_units_everywhere(f):
+    def visit(name, obj):
+        if isinstance(obj, h5py.Dataset):
+            check("unit" in obj.attrs, f"/{name}: expected a 'unit' attribute, got none")
+
+    f.visititems(visit)
+
+
+CONFIG = ("name: fixture-demo\n"
+          "seed: 42\n"
+          "# UTF-8: \u00e9\u2713\n"
+          "stages:\n"
+          "  - name: compress\n")
+
+PROVENANCE = {
+    "code_version": "v0.1.0-fixture",
+    "start_time": "2024-01-02T03:04:05Z",
+    "host": "fixture-host",
+    "scene_file": "scenes/fixture.yaml",
+    "command_line": "mhdem run scenes/fixture.yaml -o fixture.h5",
+}
+
+ROWS = 1500
+k = np.arange(ROWS, dtype=np.float64)
+SERIES = [  # name, unit, description, values (same single operations as the C++ fixture)
+    ("time", "s", "simulated time", k * 0.001),
+    ("porosity", "1", "void fraction of the box", 0.5 - k / 8192.0),
+    ("wall_force_top", "N", "force the disks exert on the top wall", k * k),
+]
+
+PARTICLE_UNITS = {"id": "1", "x": "m", "y": "m", "r": "m", "vx": "m/s", "vy": "m/s",
+                  "omega": "rad/s", "fx": "N", "fy": "N", "torque": "N*m"}
+CONTACT_UNITS = {"i": "1", "j": "1", "fn": "N", "fs": "N", "moment": "N*m", "overlap": "m",
+                 "nx": "1", "ny": "1"}
+WALL_UNITS = {"position": "m", "velocity": "m/s", "force": "N"}
+INTEGER_ARRAYS = {"id", "i", "j"}
+
+SNAPSHOTS = [
+    {
+        "label": "start", "stage": "", "time": 0.0, "step": 0,
+        "particles": {
+            "id": [0, 1, 2], "x": [0.01, 0.02, 0.03], "y": [0.011, 0.012, 0.025],
+            "r": [0.004, 0.0045, 0.005], "vx": [0.0] * 3, "vy": [0.0] * 3, "omega": [0.0] * 3,
+            "fx": [0.0] * 3, "fy": [0.0] * 3, "torque": [0.0] * 3,
+        },
+        "contacts": {name: [] for name in CONTACT_UNITS},
+        "walls": {"position": [0.0, 0.05, 0.0, 0.04], "velocity": [0.0, 0.0, 0.0, -0.01],
+                  "force": [0.0, 0.0, 0.0, 0.0]},
+    },
+    {
+        "label": "end:compress", "stage": "compress", "time": 1.5, "step": 1500,
+        "particles": {
+            "id": [0, 1, 2], "x": [0.0101, 0.0185, 0.029], "y": [0.004, 0.0118, 0.0205],
+            "r": [0.004, 0.0045, 0.005], "vx": [1e-3, -2e-3, 0.5e-3], "vy": [-1e-4, 2e-4, -3e-4],
+            "omega": [0.1, -0.2, 0.3], "fx": [1.25, -2.5, 1.25], "fy": [-0.75, 0.5, 0.25],
+            "torque": [1e-5, -2e-5, 1e-5],
+        },
+        "contacts": {
+            "i": [0, 0], "j": [1, -3],  # -3 = -1 - bottom wall (2)
+            "fn": [12.5, 30.0], "fs": [-0.25, 0.125], "moment": [0.0, 1e-6],
+            "overlap": [1e-6, 2e-6], "nx": [0.6, 0.0], "ny": [0.8, -1.0],
+        },
+        "walls": {"position": [0.0, 0.05, 0.0, 0.03], "velocity": [0.0] * 4,
+                  "force": [0.0, 0.0, 30.0, 0.0]},
+    },
+]
+
+SUMMARY = {"porosity": 0.21, "steps": 1500.0}
+
+
+def check_item_group(where, group, expected, units):
+    equal(f"{where} members", sorted(group.keys()), sorted(units))
+    for name, unit in units.items():
+        if not check(name in group, f"{where}/{name}: expected a dataset, got none"):
+            continue
+        ds = group[name]
+        path = f"{where}/{name}"
+        equal(f"{path}@unit", text(ds.attrs.get("unit")), unit)
+        dtype = "int64" if name in INTEGER_ARRAYS else "float64"
+        same_array(path, ds[()], expected[name], dtype)
+        n = len(expected[name])
+        if n > 0:
+            check_compressed(path, ds, min(n, 65536))
+
+
+def main(path):
+    with h5py.File(path, "r") as f:
+        equal("/@format", text(f.attrs.get("format")), "mhdem-result")
+        version = f.attrs.get("format_version")
+        equal("/@format_version", None if version is None else int(version), 1)
+        check(version is not None and np.issubdtype(np.asarray(version).dtype, np.integer),
+              f"/@format_version: expected an integer, got {version!r}")
+
+        equal("/config", f["config"].asstr()[()], CONFIG)
+
+        prov = f["provenance"]
+        for key, value in PROVENANCE.items():
+            equal(f"/provenance@{key}", text(prov.attrs.get(key)), value)
+        seed = prov.attrs.get("seed")
+        equal("/provenance@seed dtype", np.asarray(seed).dtype, np.dtype("uint64"))
+        equal("/provenance@seed", int(seed), 18446744073709551557)
+        equal("/provenance@threads", int(prov.attrs.get("threads")), 2)
+
+        series = f["series"]
+        equal("/series members (creation order)", list(series.keys()), [s[0] for s in SERIES])
+        for name, unit, description, values in SERIES:
+            where = f"/series/{name}"
+            if not check(name in series, f"{where}: expected a dataset, got none"):
+                continue
+            ds = series[name]
+            equal(f"{where}@unit", text(ds.attrs.get("unit")), unit)
+            equal(f"{where}@description", text(ds.attrs.get("description")), description)
+            equal(f"{where}.maxshape", ds.maxshape, (None,))
+            check_compressed(where, ds, 1024)
+            same_array(where, ds[()], values, "float64")
+
+        snaps = f["snapshots"]
+        equal("/snapshots@count", int(snaps.attrs.get("count", -1)), len(SNAPSHOTS))
+        equal("/snapshots members (creation order)", list(snaps.keys()),
+              [str(i) for i in range(len(SNAPSHOTS))])
+        for index, expected in enumerate(SNAPSHOTS):
+            where = f"/snapshots/{index}"
+            if not check(str(index) in snaps, f"{where}: expected a group, got none"):
+                continue
+            g = snaps[str(index)]
+            equal(f"{where}@label", text(g.attrs.get("label")), expected["label"])
+            equal(f"{where}@stage", text(g.attrs.get("stage")), expected["stage"])
+            same_array(f"{where}@time", g.attrs.get("time"), expected["time"], "float64")
+            equal(f"{where}@step", int(g.attrs.get("step")), expected["step"])
+            check_item_group(f"{where}/particles", g["particles"], expected["particles"],
+                             PARTICLE_UNITS)
+            check_item_group(f"{where}/contacts", g["contacts"], expected["contacts"],
+                             CONTACT_UNITS)
+            walls = g["walls"]
+            for name, unit in WALL_UNITS.items():
+                ds = walls[name]
+                wpath = f"{where}/walls/{name}"
+                equal(f"{wpath}@unit", text(ds.attrs.get("unit")), unit)
+                equal(f"{wpath}@order", text(ds.attrs.get("order")), "left,right,bottom,top")
+                same_array(wpath, ds[()], expected["walls"][name], "float64")
+
+        summary = f["summary"]
+        equal("/summary keys (creation order)", list(summary.attrs.keys()), list(SUMMARY))
+        for key, value in SUMMARY.items():
+            same_array(f"/summary@{key}", summary.attrs.get(key), value, "float64")
+
+        check_units_everywhere(f)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit("usage: check_h5py.py fixture.h5")
+    try:
+        main(sys.argv[1])
+    except Exception as e:  # a missing group or unreadable file is a failure too, with a message
+        FAILURES.append(f"{type(e).__name__}: {e}")
+    if FAILURES:
+        for failure in FAILURES:
+            print(f"{sys.argv[1]}: {failure}", file=sys.stderr)
+        sys.exit(1)
+    print(f"{sys.argv[1]}: OK (h5py {h5py.__version__}, HDF5 {h5py.version.hdf5_version})")

@@ -1,0 +1,653 @@
+// HDF5 results: Hdf5Writer -> reader round trip (bitwise), atomic .partial/rename behaviour, error
+// reporting of writer and reader, describe_result.
+
+#include <H5Cpp.h>
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <bit>
+#include <cerrno>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "io/hdf5_reader.hpp"
+#include "io/hdf5_writer.hpp"
+#include "io/result_info.hpp"
+#include "mhdem/errors.hpp"
+
+namespace fs = std::filesystem;
+using namespace mhdem;
+
+namespace {
+
+// Simulated full disk: while active, every pwrite() and fallocate() on one file (identified by
+// device and inode) fails with ENOSPC, as on a full file system. Other files, including the
+// anonymous memory file the writer redirects to after a failure, are unaffected.
+std::atomic<bool> g_disk_full{false};
+dev_t g_full_dev = 0;
+ino_t g_full_ino = 0;
+
+struct DiskFull {
+  explicit DiskFull(const std::string& path) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0) ADD_FAILURE() << "cannot stat " << path;
+    g_full_dev = st.st_dev;
+    g_full_ino = st.st_ino;
+    g_disk_full = true;
+  }
+  ~DiskFull() { g_disk_full = false; }
+  DiskFull(const DiskFull&) = delete;
+  DiskFull& operator=(const DiskFull&) = delete;
+};
+
+bool is_full(int fd) {
+  struct stat st {};
+  return g_disk_full && ::fstat(fd, &st) == 0 && st.st_dev == g_full_dev && st.st_ino == g_full_ino;
+}
+
+} // namespace
+
+// Override libc for the whole test binary: HDF5's sec2 driver writes with pwrite, and the writer
+// reserves space with fallocate.
+extern "C" ssize_t pwrite(int fd, const void* buf, size_t count, off_t offset) {
+  if (is_full(fd)) {
+    errno = ENOSPC;
+    return -1;
+  }
+  return ::syscall(SYS_pwrite64, fd, buf, count, offset);
+}
+extern "C" int fallocate(int fd, int mode, off_t offset, off_t len) {
+  if (is_full(fd)) {
+    errno = ENOSPC;
+    return -1;
+  }
+  return static_cast<int>(::syscall(SYS_fallocate, fd, mode, offset, len));
+}
+
+namespace {
+
+class Hdf5Io : public ::testing::Test {
+protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() / ("mhdem_test_io_hdf5_" + std::to_string(::getpid()) + "_" +
+                                        info->test_suite_name() + "_" + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  std::string file(const std::string& name) const { return (dir_ / name).string(); }
+
+  fs::path dir_;
+};
+
+const std::string kConfig =
+    "name: round-trip\nseed: 7\n# UTF-8: \xc3\xa9\xe2\x9c\x93\nstages: []\n";
+
+Provenance provenance() {
+  Provenance p;
+  p.code_version = "v1.2.3-4-gdeadbee-dirty";
+  p.seed = std::numeric_limits<std::uint64_t>::max() - 12;
+  p.threads = 3;
+  p.start_time = "2025-06-07T08:09:10Z";
+  p.host = "testhost";
+  p.scene_file = "/some/scene.yaml";
+  p.command_line = "mhdem run /some/scene.yaml --set seed=7";
+  return p;
+}
+
+const std::vector<SeriesChannel> kChannels = {
+    {"time", "s", "simulated time"},
+    {"porosity", "1", "void fraction"},
+    {"force_top", "N", "top wall force"},
+};
+
+// Awkward doubles first (signed zero, NaN, infinities, subnormal, extremes), then random bits.
+std::vector<double> values(std::size_t n, std::uint64_t seed) {
+  std::vector<double> v = {-0.0,
+                           std::numeric_limits<double>::quiet_NaN(),
+                           std::numeric_limits<double>::infinity(),
+                           -std::numeric_limits<double>::infinity(),
+                           std::numeric_limits<double>::denorm_min(),
+                           std::numeric_limits<double>::max(),
+                           std::numeric_limits<double>::lowest(),
+                           1e-300};
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  while (v.size() < n) v.push_back(u(rng));
+  v.resize(n);
+  return v;
+}
+
+std::vector<std::uint64_t> bits(const std::vector<double>& v) {
+  std::vector<std::uint64_t> b;
+  for (double x : v) b.push_back(std::bit_cast<std::uint64_t>(x));
+  return b;
+}
+std::vector<std::uint64_t> bits(const std::array<double, kWallCount>& v) {
+  return bits(std::vector<double>(v.begin(), v.end()));
+}
+
+Snapshot make_snapshot(std::size_t np, std::size_t nc, std::uint64_t seed, const std::string& label,
+                       const std::string& stage) {
+  Snapshot s;
+  s.label = label;
+  s.stage = stage;
+  s.time = 0.125 * static_cast<double>(seed);
+  s.step = static_cast<std::int64_t>(seed) * 1000 + 7;
+  auto& p = s.particles;
+  for (std::size_t k = 0; k < np; ++k) p.id.push_back(static_cast<std::int64_t>(k * 3 + seed));
+  std::uint64_t stream = seed * 100;
+  for (auto* v : {&p.x, &p.y, &p.r, &p.vx, &p.vy, &p.omega, &p.fx, &p.fy, &p.torque})
+    *v = values(np, ++stream);
+  auto& c = s.contacts;
+  for (std::size_t k = 0; k < nc; ++k) {
+    c.i.push_back(static_cast<std::int64_t>(k));
+    // the last contact is a disk-wall contact with the top wall
+    c.j.push_back(k + 1 == nc ? -1 - kTop : static_cast<std::int64_t>(k + 1));
+  }
+  for (auto* v : {&c.fn, &c.fs, &c.moment, &c.overlap, &c.nx, &c.ny}) *v = values(nc, ++stream);
+  for (int w = 0; w < kWallCount; ++w) {
+    s.walls.position[w] = 0.1 * w + 0.01 * static_cast<double>(seed);
+    s.walls.velocity[w] = -0.5 * w;
+    s.walls.force[w] = 1000.0 + w;
+  }
+  return s;
+}
+
+void expect_same(const Snapshot& a, const Snapshot& b) {
+  EXPECT_EQ(a.label, b.label);
+  EXPECT_EQ(a.stage, b.stage);
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(a.time), std::bit_cast<std::uint64_t>(b.time));
+  EXPECT_EQ(a.step, b.step);
+  EXPECT_EQ(a.particles.id, b.particles.id);
+  EXPECT_EQ(bits(a.particles.x), bits(b.particles.x));
+  EXPECT_EQ(bits(a.particles.y), bits(b.particles.y));
+  EXPECT_EQ(bits(a.particles.r), bits(b.particles.r));
+  EXPECT_EQ(bits(a.particles.vx), bits(b.particles.vx));
+  EXPECT_EQ(bits(a.particles.vy), bits(b.particles.vy));
+  EXPECT_EQ(bits(a.particles.omega), bits(b.particles.omega));
+  EXPECT_EQ(bits(a.particles.fx), bits(b.particles.fx));
+  EXPECT_EQ(bits(a.particles.fy), bits(b.particles.fy));
+  EXPECT_EQ(bits(a.particles.torque), bits(b.particles.torque));
+  EXPECT_EQ(a.contacts.i, b.contacts.i);
+  EXPECT_EQ(a.contacts.j, b.contacts.j);
+  EXPECT_EQ(bits(a.contacts.fn), bits(b.contacts.fn));
+  EXPECT_EQ(bits(a.contacts.fs), bits(b.contacts.fs));
+  EXPECT_EQ(bits(a.contacts.moment), bits(b.contacts.moment));
+  EXPECT_EQ(bits(a.contacts.overlap), bits(b.contacts.overlap));
+  EXPECT_EQ(bits(a.contacts.nx), bits(b.contacts.nx));
+  EXPECT_EQ(bits(a.contacts.ny), bits(b.contacts.ny));
+  EXPECT_EQ(bits(a.walls.position), bits(b.walls.position));
+  EXPECT_EQ(bits(a.walls.velocity), bits(b.walls.velocity));
+  EXPECT_EQ(bits(a.walls.force), bits(b.walls.force));
+}
+
+std::string string_attribute(const H5::H5Object& obj, const std::string& name) {
+  const H5::Attribute a = obj.openAttribute(name);
+  std::string v;
+  a.read(a.getStrType(), v);
+  return v;
+}
+
+// Writes a minimal valid result (no series rows, one snapshot) to `path`.
+void write_small(const std::string& path, const std::string& config = kConfig) {
+  io::Hdf5Writer w(path);
+  w.begin(config, provenance(), kChannels);
+  w.append_series({1.0, 2.0, 3.0});
+  w.write_snapshot(make_snapshot(2, 1, 1, "start", ""));
+  w.finish();
+}
+
+template <class F> std::string config_error_message(F&& f) {
+  try {
+    f();
+  } catch (const ConfigError& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    return std::string("wrong exception type: ") + e.what();
+  }
+  return "no exception";
+}
+
+template <class F> std::string run_error_message(F&& f) {
+  try {
+    f();
+  } catch (const RunError& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    return std::string("wrong exception type: ") + e.what();
+  }
+  return "no exception";
+}
+
+#define EXPECT_ONE_LINE_NAMING(message, path)                                                      \
+  do {                                                                                             \
+    const std::string m_ = (message);                                                              \
+    EXPECT_NE(m_.find(path), std::string::npos) << m_;                                             \
+    EXPECT_EQ(m_.find('\n'), std::string::npos) << m_;                                             \
+    EXPECT_EQ(m_.find("wrong exception type"), std::string::npos) << m_;                           \
+    EXPECT_NE(m_, "no exception");                                                                 \
+  } while (0)
+
+// ---------------------------------------------------------------------------------------------
+// Round trip
+
+TEST_F(Hdf5Io, RoundTripIsBitwiseExact) {
+  const std::string path = file("run.h5");
+  constexpr std::size_t kRows = 1500;
+  const std::vector<std::vector<double>> columns = {values(kRows, 1), values(kRows, 2),
+                                                    values(kRows, 3)};
+  const Snapshot s0 = make_snapshot(5, 3, 1, "start", "");
+  const Snapshot s1 = make_snapshot(7, 4, 2, "end:compress", "compress");
+  {
+    io::Hdf5Writer w(path);
+    w.begin(kConfig, provenance(), kChannels);
+    for (std::size_t k = 0; k < kRows; ++k)
+      w.append_series({columns[0][k], columns[1][k], columns[2][k]});
+    w.write_snapshot(s0);
+    w.write_snapshot(s1);
+    w.set_summary("porosity", 0.1875);
+    w.set_summary("overwritten", 1.0);
+    w.set_summary("unbalanced_force_ratio", std::numeric_limits<double>::denorm_min());
+    w.set_summary("overwritten", -2.5);
+    w.finish();
+  }
+
+  EXPECT_EQ(io::read_config_text(path), kConfig);
+  for (std::size_t c = 0; c < kChannels.size(); ++c)
+    EXPECT_EQ(bits(io::read_series(path, kChannels[c].name)), bits(columns[c])) << c;
+
+  ASSERT_EQ(io::snapshot_count(path), 2);
+  expect_same(io::read_snapshot(path, 0), s0);
+  expect_same(io::read_snapshot(path, 1), s1);
+  expect_same(io::read_snapshot(path, -1), s1);
+
+  const InitialParticles p = io::read_snapshot_particles(path, 0);
+  EXPECT_EQ(bits(p.x), bits(s0.particles.x));
+  EXPECT_EQ(bits(p.y), bits(s0.particles.y));
+  EXPECT_EQ(bits(p.r), bits(s0.particles.r));
+  EXPECT_EQ(bits(p.vx), bits(s0.particles.vx));
+  EXPECT_EQ(bits(p.vy), bits(s0.particles.vy));
+  EXPECT_EQ(bits(p.omega), bits(s0.particles.omega));
+  EXPECT_EQ(io::read_snapshot_particles(path, -1).size(), 7u);
+
+  // Provenance, root and summary attributes (not exposed by the reader API): read directly.
+  const H5::H5File f(path, H5F_ACC_RDONLY);
+  EXPECT_EQ(string_attribute(f, "format"), "mhdem-result");
+  int version = 0;
+  f.openAttribute("format_version").read(H5::PredType::NATIVE_INT, &version);
+  EXPECT_EQ(version, 1);
+  const H5::Group prov = f.openGroup("provenance");
+  const Provenance expected = provenance();
+  EXPECT_EQ(string_attribute(prov, "code_version"), expected.code_version);
+  EXPECT_EQ(string_attribute(prov, "start_time"), expected.start_time);
+  EXPECT_EQ(string_attribute(prov, "host"), expected.host);
+  EXPECT_EQ(string_attribute(prov, "scene_file"), expected.scene_file);
+  EXPECT_EQ(string_attribute(prov, "command_line"), expected.command_line);
+  std::uint64_t seed = 0;
+  prov.openAttribute("seed").read(H5::PredType::NATIVE_UINT64, &seed);
+  EXPECT_EQ(seed, expected.seed);
+  int threads = 0;
+  prov.openAttribute("threads").read(H5::PredType::NATIVE_INT, &threads);
+  EXPECT_EQ(threads, expected.threads);
+
+  const H5::Group summary = f.openGroup("summary");
+  EXPECT_EQ(summary.getNumAttrs(), 3);
+  const auto summary_value = [&](const char* key) {
+    double v = 0.0;
+    summary.openAttribute(key).read(H5::PredType::NATIVE_DOUBLE, &v);
+    return std::bit_cast<std::uint64_t>(v);
+  };
+  EXPECT_EQ(summary_value("porosity"), std::bit_cast<std::uint64_t>(0.1875));
+  EXPECT_EQ(summary_value("overwritten"), std::bit_cast<std::uint64_t>(-2.5));
+  EXPECT_EQ(summary_value("unbalanced_force_ratio"),
+            std::bit_cast<std::uint64_t>(std::numeric_limits<double>::denorm_min()));
+
+  // Units and compression of a series dataset.
+  const H5::DataSet time = f.openDataSet("series/time");
+  EXPECT_EQ(string_attribute(time, "unit"), "s");
+  EXPECT_EQ(string_attribute(time, "description"), "simulated time");
+  const H5::DSetCreatPropList dcpl = time.getCreatePlist();
+  hsize_t chunk = 0;
+  ASSERT_EQ(dcpl.getLayout(), H5D_CHUNKED);
+  dcpl.getChunk(1, &chunk);
+  EXPECT_EQ(chunk, 1024u);
+  EXPECT_TRUE(dcpl.allFiltersAvail());
+  EXPECT_EQ(dcpl.getNfilters(), 2);
+  hsize_t dims = 0, maxdims = 0;
+  time.getSpace().getSimpleExtentDims(&dims, &maxdims);
+  EXPECT_EQ(dims, kRows);
+  EXPECT_EQ(maxdims, H5S_UNLIMITED);
+}
+
+TEST_F(Hdf5Io, SeriesRowsAreWrittenInBlocksOf512) {
+  const std::string path = file("run.h5");
+  const std::string partial = path + ".partial";
+  io::Hdf5Writer w(path);
+  w.begin(kConfig, provenance(), kChannels);
+  const auto rows_in_file = [&] { return io::read_series(partial, "porosity").size(); };
+  for (int k = 0; k < 511; ++k) w.append_series({1.0 * k, 2.0 * k, 3.0 * k});
+  EXPECT_EQ(rows_in_file(), 0u);
+  w.append_series({511.0, 1022.0, 1533.0});
+  EXPECT_EQ(rows_in_file(), 512u);
+  for (int k = 512; k < 1500; ++k) w.append_series({1.0 * k, 2.0 * k, 3.0 * k});
+  EXPECT_EQ(rows_in_file(), 1024u);
+  w.finish();
+  const std::vector<double> porosity = io::read_series(path, "porosity");
+  ASSERT_EQ(porosity.size(), 1500u);
+  for (int k = 0; k < 1500; ++k) EXPECT_EQ(porosity[k], 2.0 * k);
+}
+
+TEST_F(Hdf5Io, EmptySnapshotAndNoSeriesRoundTrip) {
+  const std::string path = file("empty.h5");
+  Snapshot empty;
+  empty.label = "start";
+  {
+    io::Hdf5Writer w(path);
+    w.begin("", Provenance{}, {});
+    w.append_series({});
+    w.write_snapshot(empty);
+    w.finish();
+  }
+  EXPECT_EQ(io::read_config_text(path), "");
+  EXPECT_EQ(io::snapshot_count(path), 1);
+  expect_same(io::read_snapshot(path, -1), empty);
+  EXPECT_EQ(io::read_snapshot_particles(path, 0).size(), 0u);
+  // Empty arrays exist as empty datasets, with their unit.
+  const H5::H5File f(path, H5F_ACC_RDONLY);
+  for (const char* name : {"snapshots/0/particles/x", "snapshots/0/contacts/j"}) {
+    const H5::DataSet ds = f.openDataSet(name);
+    EXPECT_EQ(ds.getSpace().getSimpleExtentNpoints(), 0) << name;
+    EXPECT_TRUE(ds.attrExists("unit")) << name;
+  }
+}
+
+TEST_F(Hdf5Io, DescribeResultSummarisesTheFile) {
+  const std::string path = file("run.h5");
+  {
+    io::Hdf5Writer w(path);
+    w.begin(kConfig, provenance(), kChannels);
+    for (int k = 0; k < 10; ++k) w.append_series({0.5 * k, 0.25, -1.0 * k});
+    w.write_snapshot(make_snapshot(5, 3, 1, "start", ""));
+    w.write_snapshot(make_snapshot(7, 4, 2, "end:compress", "compress"));
+    w.set_summary("porosity", 0.1875);
+    w.finish();
+  }
+  const std::string text = io::describe_result(path);
+  for (const char* expected :
+       {"name:         round-trip", "code version: v1.2.3-4-gdeadbee-dirty",
+        "seed:         18446744073709551603", "threads:      3",
+        "start time:   2025-06-07T08:09:10Z", "host:         testhost",
+        "series: 3 channels, 10 rows",
+        "  time       [s]  10 rows  first 0     last 4.5   simulated time\n",
+        "  porosity   [1]  10 rows  first 0.25  last 0.25  void fraction\n",
+        "  force_top  [N]  10 rows  first -0    last -9    top wall force\n", "snapshots: 2",
+        "0  label start         stage -         time 0.125 s  step 1007  5 particles  3 contacts",
+        "1  label end:compress  stage compress  time 0.25 s   step 2007  7 particles  4 contacts",
+        "summary: 1 value", "  porosity  0.1875"})
+    EXPECT_NE(text.find(expected), std::string::npos) << "missing: " << expected << "\n" << text;
+  // Series in the order given to begin(), not alphabetical.
+  EXPECT_LT(text.find("time "), text.find("porosity "));
+  EXPECT_LT(text.find("porosity "), text.find("force_top "));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Atomicity
+
+TEST_F(Hdf5Io, OnlyPartialExistsUntilFinish) {
+  const std::string path = file("run.h5");
+  io::Hdf5Writer w(path);
+  w.begin(kConfig, provenance(), kChannels);
+  w.append_series({1.0, 2.0, 3.0});
+  w.write_snapshot(make_snapshot(3, 1, 1, "start", ""));
+  EXPECT_TRUE(fs::exists(path + ".partial"));
+  EXPECT_FALSE(fs::exists(path));
+  w.finish();
+  EXPECT_TRUE(fs::exists(path));
+  EXPECT_FALSE(fs::exists(path + ".partial"));
+  EXPECT_EQ(io::snapshot_count(path), 1);
+}
+
+TEST_F(Hdf5Io, WriterDestroyedWithoutFinishLeavesNoResult) {
+  const std::string path = file("run.h5");
+  {
+    io::Hdf5Writer w(path);
+    w.begin(kConfig, provenance(), kChannels);
+    for (int k = 0; k < 600; ++k) w.append_series({1.0, 2.0, 3.0});
+    w.write_snapshot(make_snapshot(3, 1, 1, "start", ""));
+  }
+  EXPECT_FALSE(fs::exists(path));
+  ASSERT_TRUE(fs::exists(path + ".partial"));
+  // The partial file was closed properly and holds what was written so far.
+  EXPECT_EQ(io::snapshot_count(path + ".partial"), 1);
+  // The destructor also wrote the rows still buffered in memory.
+  EXPECT_EQ(io::read_series(path + ".partial", "time").size(), 600u);
+}
+
+TEST_F(Hdf5Io, FinishReplacesAnOlderResultAndBeginTruncatesAStalePartial) {
+  const std::string path = file("run.h5");
+  write_small(path, "name: old\n");
+  { std::ofstream(path + ".partial") << "left over from a crashed run"; }
+  {
+    io::Hdf5Writer w(path);
+    w.begin("name: new\n", provenance(), kChannels);
+    EXPECT_EQ(io::read_config_text(path), "name: old\n"); // the old result stays until finish()
+    w.finish();
+  }
+  EXPECT_EQ(io::read_config_text(path), "name: new\n");
+  EXPECT_FALSE(fs::exists(path + ".partial"));
+}
+
+TEST_F(Hdf5Io, NonexistentFolderIsARunErrorNamingThePath) {
+  const std::string path = file("no/such/folder/run.h5");
+  io::Hdf5Writer w(path);
+  const std::string m = run_error_message([&] { w.begin(kConfig, provenance(), kChannels); });
+  EXPECT_ONE_LINE_NAMING(m, path);
+  EXPECT_FALSE(fs::exists(file("no")));
+}
+
+TEST_F(Hdf5Io, UnwritableFolderIsARunErrorNamingThePath) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root ignores folder permissions";
+  const fs::path folder = dir_ / "readonly";
+  fs::create_directory(folder);
+  fs::permissions(folder, fs::perms::owner_read | fs::perms::owner_exec);
+  const std::string path = (folder / "run.h5").string();
+  io::Hdf5Writer w(path);
+  const std::string m = run_error_message([&] { w.begin(kConfig, provenance(), kChannels); });
+  fs::permissions(folder, fs::perms::owner_all);
+  EXPECT_ONE_LINE_NAMING(m, path);
+  EXPECT_NE(m.find("ermission denied"), std::string::npos) << m;
+}
+
+// A full disk: writes to one file fail with ENOSPC (see the pwrite() override at the top).
+TEST_F(Hdf5Io, DiskFullWhileWritingIsARunErrorAndLeavesNoResult) {
+  const std::string path = file("run.h5");
+  const Snapshot big = make_snapshot(200000, 1000, 3, "big", "");
+  std::string m;
+  {
+    io::Hdf5Writer w(path);
+    w.begin(kConfig, provenance(), kChannels);
+    w.write_snapshot(make_snapshot(3, 1, 1, "start", ""));
+    const DiskFull full(path + ".partial");
+    m = run_error_message([&] {
+      w.write_snapshot(big);
+      w.finish();
+    });
+    // Later calls fail cleanly; the destructor closes quietly (and nothing crashes at exit).
+    EXPECT_THROW(w.write_snapshot(big), RunError);
+    EXPECT_THROW(w.finish(), RunError);
+  }
+  EXPECT_ONE_LINE_NAMING(m, path);
+  EXPECT_NE(m.find("No space left on device"), std::string::npos) << m;
+  EXPECT_FALSE(fs::exists(path));
+  EXPECT_TRUE(fs::exists(path + ".partial"));
+}
+
+// Metadata only in HDF5's cache: the failure shows when space is reserved before the flush.
+TEST_F(Hdf5Io, DiskFullAtFinishIsARunErrorAndLeavesNoResult) {
+  const std::string path = file("run.h5");
+  io::Hdf5Writer w(path);
+  w.begin(kConfig, provenance(), kChannels);
+  w.write_snapshot(make_snapshot(3, 1, 1, "start", ""));
+  const DiskFull full(path + ".partial");
+  const std::string m = run_error_message([&] { w.finish(); });
+  EXPECT_ONE_LINE_NAMING(m, path);
+  EXPECT_NE(m.find("No space left on device"), std::string::npos) << m;
+  EXPECT_FALSE(fs::exists(path));
+}
+
+// Rows still buffered: the failure shows when they are written.
+TEST_F(Hdf5Io, DiskFullWritingBufferedRowsAtFinishIsARunError) {
+  const std::string path = file("run.h5");
+  io::Hdf5Writer w(path);
+  w.begin(kConfig, provenance(), kChannels);
+  for (int k = 0; k < 100; ++k) w.append_series({1.0, 2.0, 3.0});
+  const DiskFull full(path + ".partial");
+  const std::string m = run_error_message([&] { w.finish(); });
+  EXPECT_ONE_LINE_NAMING(m, path);
+  EXPECT_NE(m.find("/series/time"), std::string::npos) << m;
+  EXPECT_FALSE(fs::exists(path));
+}
+
+TEST_F(Hdf5Io, DiskFullWhenTheWriterIsDestroyedIsSilent) {
+  const std::string path = file("run.h5");
+  for (const int rows : {0, 100}) {
+    std::optional<DiskFull> full; // outlives the writer
+    io::Hdf5Writer w(path);
+    w.begin(kConfig, provenance(), kChannels);
+    for (int k = 0; k < rows; ++k) w.append_series({1.0, 2.0, 3.0});
+    w.write_snapshot(make_snapshot(3, 1, 1, "start", ""));
+    full.emplace(path + ".partial");
+    // the destructor's close fails: it must neither throw nor crash (now or at exit)
+  }
+  EXPECT_FALSE(fs::exists(path));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Writer misuse
+
+TEST_F(Hdf5Io, RowOfTheWrongLengthIsARunError) {
+  const std::string path = file("run.h5");
+  io::Hdf5Writer w(path);
+  w.begin(kConfig, provenance(), kChannels);
+  w.append_series({1.0, 2.0, 3.0});
+  const std::string m = run_error_message([&] { w.append_series({1.0, 2.0}); });
+  EXPECT_ONE_LINE_NAMING(m, path);
+  EXPECT_NE(m.find("expected 3 values (time, porosity, force_top), got 2"), std::string::npos) << m;
+  // The bad row was not recorded; the writer carries on.
+  w.append_series({4.0, 5.0, 6.0});
+  w.finish();
+  EXPECT_EQ(io::read_series(path, "force_top"), (std::vector<double>{3.0, 6.0}));
+}
+
+TEST_F(Hdf5Io, MismatchedSnapshotArraysAreARunErrorAndWriteNothing) {
+  const std::string path = file("run.h5");
+  io::Hdf5Writer w(path);
+  w.begin(kConfig, provenance(), kChannels);
+  Snapshot bad = make_snapshot(4, 2, 1, "start", "");
+  bad.particles.vy.pop_back();
+  const std::string m = run_error_message([&] { w.write_snapshot(bad); });
+  EXPECT_NE(m.find("particles.vy: expected 4 values (as particles.id), got 3"), std::string::npos)
+      << m;
+  const Snapshot good = make_snapshot(4, 2, 1, "start", "");
+  w.write_snapshot(good);
+  w.finish();
+  EXPECT_EQ(io::snapshot_count(path), 1);
+  expect_same(io::read_snapshot(path, 0), good);
+}
+
+TEST_F(Hdf5Io, CallsOutOfOrderAreRunErrors) {
+  const std::string path = file("run.h5");
+  io::Hdf5Writer w(path);
+  EXPECT_THROW(w.append_series({}), RunError);
+  EXPECT_THROW(w.finish(), RunError);
+  w.begin(kConfig, provenance(), kChannels);
+  EXPECT_THROW(w.begin(kConfig, provenance(), kChannels), RunError);
+  w.finish();
+  EXPECT_THROW(w.finish(), RunError);
+  EXPECT_THROW(w.set_summary("x", 1.0), RunError);
+}
+
+TEST_F(Hdf5Io, BadChannelNamesAreRunErrors) {
+  const std::string path = file("run.h5");
+  io::Hdf5Writer a(path);
+  EXPECT_THROW(a.begin(kConfig, provenance(), {{"a/b", "1", ""}}), RunError);
+  io::Hdf5Writer b(path);
+  EXPECT_THROW(b.begin(kConfig, provenance(), {{"t", "s", ""}, {"t", "s", ""}}), RunError);
+  EXPECT_FALSE(fs::exists(path + ".partial"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Reader errors: one-line ConfigErrors naming the file
+
+TEST_F(Hdf5Io, MissingFileIsAConfigError) {
+  const std::string path = file("missing.h5");
+  EXPECT_ONE_LINE_NAMING(config_error_message([&] { io::read_snapshot(path, -1); }), path);
+  EXPECT_ONE_LINE_NAMING(config_error_message([&] { io::snapshot_count(path); }), path);
+  EXPECT_ONE_LINE_NAMING(config_error_message([&] { io::read_config_text(path); }), path);
+  EXPECT_ONE_LINE_NAMING(config_error_message([&] { io::describe_result(path); }), path);
+}
+
+TEST_F(Hdf5Io, TextFileIsAConfigError) {
+  const std::string path = file("notes.h5");
+  { std::ofstream(path) << "x,y,r\n0,0,1\n"; }
+  const std::string m = config_error_message([&] { io::read_snapshot_particles(path, 0); });
+  EXPECT_ONE_LINE_NAMING(m, path);
+  EXPECT_NE(m.find("not HDF5"), std::string::npos) << m;
+  EXPECT_ONE_LINE_NAMING(config_error_message([&] { io::describe_result(path); }), path);
+}
+
+TEST_F(Hdf5Io, OtherHdf5FileIsAConfigError) {
+  const std::string path = file("other.h5");
+  {
+    H5::H5File f(path, H5F_ACC_TRUNC);
+    f.createGroup("snapshots");
+  }
+  const std::string m = config_error_message([&] { io::snapshot_count(path); });
+  EXPECT_EQ(m, path + ": /@format: expected \"mhdem-result\" (an mhdem result file), got none");
+}
+
+TEST_F(Hdf5Io, SnapshotIndexOutOfRangeIsAConfigError) {
+  const std::string path = file("run.h5");
+  write_small(path);
+  EXPECT_EQ(config_error_message([&] { io::read_snapshot(path, 7); }),
+            path + ": /snapshots/7: expected an existing snapshot (0..0), got 7");
+  EXPECT_ONE_LINE_NAMING(config_error_message([&] { io::read_snapshot_particles(path, -2); }),
+                         path);
+}
+
+TEST_F(Hdf5Io, LastSnapshotOfAFileWithoutSnapshotsIsAConfigError) {
+  const std::string path = file("run.h5");
+  {
+    io::Hdf5Writer w(path);
+    w.begin(kConfig, provenance(), kChannels);
+    w.finish();
+  }
+  EXPECT_EQ(io::snapshot_count(path), 0);
+  EXPECT_EQ(config_error_message([&] { io::read_snapshot(path, -1); }),
+            path + ": /snapshots: expected at least one snapshot (for index -1 = last), got none");
+}
+
+TEST_F(Hdf5Io, MissingSeriesIsAConfigErrorListingTheSeries) {
+  const std::string path = file("run.h5");
+  write_small(path);
+  EXPECT_EQ(config_error_message([&] { io::read_series(path, "pressure"); }),
+            path + ": /series/pressure: expected an existing series (time, porosity, force_top), "
+                   "got \"pressure\"");
+}
+
+} // namespace

@@ -1,0 +1,92 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/particle_generator.hpp"
+#include "mhdem/errors.hpp"
+#include "sim/stage_runner.hpp"
+#include "support/test_scene.hpp"
+
+namespace mhdem {
+namespace {
+
+struct MemorySink : ResultSink {
+  std::vector<SeriesChannel> channels;
+  std::vector<std::vector<double>> rows;
+  std::vector<Snapshot> snapshots;
+  std::map<std::string, double> summary;
+  void begin(const std::string&, const Provenance&, const std::vector<SeriesChannel>& c) override {
+    channels = c;
+  }
+  void append_series(const std::vector<double>& r) override { rows.push_back(r); }
+  void write_snapshot(const Snapshot& s) override { snapshots.push_back(s); }
+  void set_summary(const std::string& k, double v) override { summary[k] = v; }
+  void finish() override {}
+  double column(std::size_t row, const std::string& name) const {
+    for (std::size_t c = 0; c < channels.size(); ++c)
+      if (channels[c].name == name) return rows.at(row).at(c);
+    throw std::out_of_range(name);
+  }
+};
+
+Scene compress_scene() {
+  Scene s = test::basic_scene();
+  s.box = {0.0, 0.12, 0.0, 0.24};
+  s.particles.count = 300;
+  s.effects.viscous_damping = true;
+  s.effects.rolling_resistance = true;
+  s.stages.clear();
+  Stage c;
+  c.name = "compress";
+  c.kind = StageKind::move_walls;
+  c.wall_velocity = {0.5, -0.5, 1.0, -1.0};
+  c.local_damping = 0.7;
+  c.end.porosity = 0.2;
+  c.max_steps = 400000;
+  Stage r;
+  r.name = "relax";
+  r.kind = StageKind::relax;
+  r.local_damping = 0.7;
+  r.end.unbalanced_force_ratio = 1e-2;
+  r.max_steps = 400000;
+  s.stages = {c, r};
+  return s;
+}
+
+TEST(StageRunner, CompressesToTargetPorosityThenRelaxes) {
+  const Scene s = compress_scene();
+  Simulation sim(s, generate_particles(s.particles, s.box, 4));
+  MemorySink sink;
+  sink.begin("", {}, series_channels());
+  Progress quiet(false);
+  run_stages(s, sim, sink, quiet);
+  EXPECT_LE(sim.porosity(), 0.2);
+  EXPECT_GT(sim.porosity(), 0.15); // stopped within one check interval of the target
+  EXPECT_LE(sim.unbalanced_force_ratio(), 1e-2);
+  EXPECT_GT(sim.contact_count(), 300);  // a jammed packing: coordination above 2
+  ASSERT_EQ(sink.snapshots.size(), 3u); // start, end of each stage
+  EXPECT_EQ(sink.snapshots[1].stage, "compress");
+  // Wall stress in the series matches the wall forces it was computed from.
+  const std::size_t last = sink.rows.size() - 1;
+  const double h = sink.column(last, "wall_top") - sink.column(last, "wall_bottom");
+  EXPECT_DOUBLE_EQ(sink.column(last, "stress_xx"),
+                   (sink.column(last, "force_left") + sink.column(last, "force_right")) / (2 * h));
+}
+
+TEST(StageRunner, StepBudgetExhaustedIsALoudError) {
+  Scene s = compress_scene();
+  s.stages.resize(1);
+  s.stages[0].max_steps = 100;
+  Simulation sim(s, generate_particles(s.particles, s.box, 4));
+  MemorySink sink;
+  Progress quiet(false);
+  try {
+    run_stages(s, sim, sink, quiet);
+    FAIL() << "expected RunError";
+  } catch (const RunError& e) {
+    EXPECT_NE(std::string(e.what()).find("max_steps = 100"), std::string::npos);
+  }
+}
+
+} // namespace
+} // namespace mhdem

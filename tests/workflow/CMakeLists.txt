@@ -1,0 +1,11 @@
+# End-to-end: the demo scene through the CLI, its HDF5 read back by mhdem info and by h5py.
+set(demo_out ${CMAKE_CURRENT_BINARY_DIR}/demo_compress.h5)
+add_test(NAME scene_demo_compress_runs
+  COMMAND $<TARGET_FILE:mhdem> run ${PROJECT_SOURCE_DIR}/configs/scenes/demo_compress.yaml -o ${demo_out} --quiet)
+set_tests_properties(scene_demo_compress_runs PROPERTIES FIXTURES_SETUP demo_result TIMEOUT 600)
+add_test(NAME scene_demo_compress_info COMMAND $<TARGET_FILE:mhdem> info ${demo_out})
+set_tests_properties(scene_demo_compress_info PROPERTIES FIXTURES_REQUIRED demo_result
+  PASS_REGULAR_EXPRESSION "porosity")
+add_test(NAME scene_demo_compress_result
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_demo_result.py ${demo_out})
+set_tests_properties(scene_demo_compress_result PROPERTIES FIXTURES_REQUIRED demo_result)
