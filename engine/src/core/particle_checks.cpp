@@ -8,6 +8,10 @@
 
 namespace mhdem {
 
+namespace {
+constexpr double kMaxWallOverlap = 0.05; // fraction of the radius
+}
+
 std::string check_particles(const InitialParticles& p, const Box& box) {
   std::ostringstream out;
   out.precision(6);
@@ -19,11 +23,13 @@ std::string check_particles(const InitialParticles& p, const Box& box) {
           << ", " << p.y[k] << ") with r = " << p.r[k];
       return out.str();
     }
-    if (p.x[k] - p.r[k] < box.x_min || p.x[k] + p.r[k] > box.x_max || p.y[k] - p.r[k] < box.y_min ||
-        p.y[k] + p.r[k] > box.y_max) {
-      out << "expected every disk inside the walls [" << box.x_min << ", " << box.x_max << "] x ["
-          << box.y_min << ", " << box.y_max << "], got disk " << k << " at (" << p.x[k] << ", "
-          << p.y[k] << ") with r = " << p.r[k];
+    // A packing taken from a compressed sample presses into its walls by a small overlap.
+    const double inside = p.r[k] * (1.0 - kMaxWallOverlap);
+    if (p.x[k] - inside < box.x_min || p.x[k] + inside > box.x_max || p.y[k] - inside < box.y_min ||
+        p.y[k] + inside > box.y_max) {
+      out << "expected every disk inside the walls (overlap below 5 % of r) [" << box.x_min << ", "
+          << box.x_max << "] x [" << box.y_min << ", " << box.y_max << "], got disk " << k
+          << " at (" << p.x[k] << ", " << p.y[k] << ") with r = " << p.r[k];
       return out.str();
     }
   }

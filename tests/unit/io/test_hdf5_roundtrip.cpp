@@ -460,17 +460,17 @@ TEST_F(Hdf5Io, NonexistentFolderIsARunErrorNamingThePath) {
   EXPECT_FALSE(fs::exists(file("no")));
 }
 
-TEST_F(Hdf5Io, UnwritableFolderIsARunErrorNamingThePath) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root ignores folder permissions";
-  const fs::path folder = dir_ / "readonly";
-  fs::create_directory(folder);
-  fs::permissions(folder, fs::perms::owner_read | fs::perms::owner_exec);
-  const std::string path = (folder / "run.h5").string();
+TEST_F(Hdf5Io, UnwritablePathIsARunErrorNamingThePath) {
+  // A path under a regular file cannot be created by anyone, root included (CI runs as root,
+  // which ignores folder permissions).
+  const fs::path not_a_folder = dir_ / "plain.txt";
+  std::ofstream(not_a_folder) << "not a folder";
+  const std::string path = (not_a_folder / "run.h5").string();
   io::Hdf5Writer w(path);
   const std::string m = run_error_message([&] { w.begin(kConfig, provenance(), kChannels); });
-  fs::permissions(folder, fs::perms::owner_all);
   EXPECT_ONE_LINE_NAMING(m, path);
-  EXPECT_NE(m.find("ermission denied"), std::string::npos) << m;
+  EXPECT_NE(m.find("cannot create"), std::string::npos) << m;
+  EXPECT_FALSE(fs::exists(path));
 }
 
 // A full disk: writes to one file fail with ENOSPC (see the pwrite() override at the top).
