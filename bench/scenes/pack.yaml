@@ -1,5 +1,5 @@
 # Builds the dense unbonded packing the benchmarks run on: N disks, d uniform 6-9 mm, compressed
-# with low friction to porosity 0.17, then relaxed. scripts/bench sets particles.count and walls.
+# frictionless to porosity 0.16 (just past jamming: about 4 contacts per disk), then relaxed. scripts/bench sets particles.count and walls.
 name: bench_pack
 seed: 11
 particles:
@@ -14,7 +14,7 @@ stages:
     wall_velocity: {left: 1.0, right: -1.0, bottom: 2.0, top: -2.0}
     local_damping: 0.7
     friction: 0.0
-    end: {porosity: 0.17}
+    end: {porosity: 0.16}
     max_steps: 5000000
   - name: relax
     kind: relax

@@ -481,6 +481,9 @@ struct BadScene {
   std::string expect; // key path from the "# expect: ..." first line
 };
 
+// Readable parameter in test listings (gtest would otherwise print the raw bytes).
+void PrintTo(const BadScene& b, std::ostream* os) { *os << fs::path(b.path).filename().string(); }
+
 std::vector<BadScene> bad_scenes() {
   std::vector<BadScene> out;
   for (const auto& entry : fs::directory_iterator(kTestDir + "/bad_scenes")) {

@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <cmath>
+#include <map>
 
 #include "core/particle_generator.hpp"
 #include "mhdem/errors.hpp"
@@ -86,6 +89,34 @@ TEST(StageRunner, StepBudgetExhaustedIsALoudError) {
   } catch (const RunError& e) {
     EXPECT_NE(std::string(e.what()).find("max_steps = 100"), std::string::npos);
   }
+}
+
+} // namespace
+} // namespace mhdem
+
+namespace mhdem {
+namespace {
+
+std::vector<double> state_after_compression(int threads) {
+  omp_set_num_threads(threads);
+  const Scene s = compress_scene();
+  Simulation sim(s, generate_particles(s.particles, s.box, 4));
+  sim.walls.velocity = s.stages[0].wall_velocity;
+  sim.set_local_damping(0.7);
+  sim.advance(5000); // several neighbour rebuilds and thousands of contacts
+  std::vector<double> out = sim.particles.x;
+  out.insert(out.end(), sim.particles.vy.begin(), sim.particles.vy.end());
+  out.insert(out.end(), sim.particles.omega.begin(), sim.particles.omega.end());
+  out.insert(out.end(), sim.walls.force.begin(), sim.walls.force.end());
+  return out;
+}
+
+TEST(Determinism, BitwiseIdenticalForOneAndTwoThreads) {
+  const std::vector<double> one = state_after_compression(1);
+  const std::vector<double> two = state_after_compression(2);
+  omp_set_num_threads(1);
+  ASSERT_EQ(one.size(), two.size());
+  for (std::size_t k = 0; k < one.size(); ++k) ASSERT_EQ(one[k], two[k]) << k; // bitwise
 }
 
 } // namespace
