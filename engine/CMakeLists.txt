@@ -20,6 +20,7 @@ target_link_libraries(mhdem_core PUBLIC mhdem_headers OpenMP::OpenMP_CXX)
 
 # Edges: YAML scenes, CSV particles, HDF5 results.
 add_library(mhdem_io STATIC
+  src/io/number_text.cpp
   src/io/scene_yaml.cpp
   src/io/particle_csv.cpp
   src/io/hdf5_writer.cpp

@@ -5,6 +5,7 @@
 // one-line ConfigError "FILE:LINE: key.path: expected ..., got ...".
 
 #include "io/scene_yaml.hpp"
+#include "io/number_text.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -106,55 +107,6 @@ bool path_within(const std::string& path, const std::string& prefix) {
 
 bool is_digits(std::string_view s) {
   return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
-}
-
-std::string lowercase(std::string_view s) {
-  std::string out(s);
-  for (char& c : out)
-    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-  return out;
-}
-
-bool is_nonfinite_word(std::string_view s) {
-  const std::string l = lowercase(s);
-  for (const char* w : {".nan", "nan", ".inf", "+.inf", "-.inf", "inf", "+inf", "-inf", "infinity",
-                        "+infinity", "-infinity"})
-    if (l == w) return true;
-  return false;
-}
-
-enum class NumberStatus { ok, syntax, out_of_range };
-
-// A decimal number: [-+]? (digits (. digits?)? | . digits) ([eE] [-+]? digits)?. No hex, no
-// words; the result is finite (overflow and underflow to zero are out_of_range).
-NumberStatus parse_decimal(std::string_view s, double& out) {
-  std::size_t i = 0;
-  const std::size_t n = s.size();
-  const auto digits = [&] {
-    const std::size_t start = i;
-    while (i < n && s[i] >= '0' && s[i] <= '9') ++i;
-    return i - start;
-  };
-  if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
-  std::size_t mantissa = digits();
-  if (i < n && s[i] == '.') {
-    ++i;
-    mantissa += digits();
-  }
-  if (mantissa == 0) return NumberStatus::syntax;
-  if (i < n && (s[i] == 'e' || s[i] == 'E')) {
-    ++i;
-    if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
-    if (digits() == 0) return NumberStatus::syntax;
-  }
-  if (i != n) return NumberStatus::syntax;
-  std::string_view body = s;
-  if (body.front() == '+') body.remove_prefix(1);
-  const auto res = std::from_chars(body.data(), body.data() + body.size(), out);
-  if (res.ec == std::errc::result_out_of_range) return NumberStatus::out_of_range;
-  if (res.ec != std::errc() || res.ptr != body.data() + body.size()) return NumberStatus::syntax;
-  if (!std::isfinite(out)) return NumberStatus::out_of_range;
-  return NumberStatus::ok;
 }
 
 // An integer: [-+]? digits, in the range of T.
