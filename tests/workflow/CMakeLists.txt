@@ -9,3 +9,13 @@ set_tests_properties(scene_demo_compress_info PROPERTIES FIXTURES_REQUIRED demo_
 add_test(NAME scene_demo_compress_result
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_demo_result.py ${demo_out})
 set_tests_properties(scene_demo_compress_result PROPERTIES FIXTURES_REQUIRED demo_result)
+
+# A scene whose particles come from the demo's last snapshot (file resolved next to the scene).
+configure_file(reload_snapshot.yaml ${CMAKE_CURRENT_BINARY_DIR}/reload_snapshot.yaml COPYONLY)
+add_test(NAME scene_reload_snapshot_runs
+  COMMAND $<TARGET_FILE:mhdem> run ${CMAKE_CURRENT_BINARY_DIR}/reload_snapshot.yaml
+          -o ${CMAKE_CURRENT_BINARY_DIR}/reload_snapshot.h5 --quiet)
+set_tests_properties(scene_reload_snapshot_runs PROPERTIES FIXTURES_REQUIRED demo_result)
+add_test(NAME scene_reload_snapshot_info COMMAND $<TARGET_FILE:mhdem> info ${CMAKE_CURRENT_BINARY_DIR}/reload_snapshot.h5)
+set_tests_properties(scene_reload_snapshot_info PROPERTIES DEPENDS scene_reload_snapshot_runs
+  PASS_REGULAR_EXPRESSION "1000 particles")
