@@ -482,7 +482,9 @@ struct BadScene {
 };
 
 // Readable parameter in test listings (gtest would otherwise print the raw bytes).
-void PrintTo(const BadScene& b, std::ostream* os) { *os << fs::path(b.path).filename().string(); }
+void PrintTo(const BadScene& b, std::ostream* os) {
+  *os << fs::path(b.path).filename().string();
+}
 
 std::vector<BadScene> bad_scenes() {
   std::vector<BadScene> out;
