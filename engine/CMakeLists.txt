@@ -23,6 +23,7 @@ add_library(mhdem_io STATIC
   src/io/number_text.cpp
   src/io/scene_yaml.cpp
   src/io/particle_csv.cpp
+  src/io/hdf5_error.cpp
   src/io/hdf5_writer.cpp
   src/io/hdf5_reader.cpp
   src/io/result_info.cpp

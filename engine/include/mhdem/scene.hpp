@@ -73,7 +73,7 @@ struct TimeStep {
 };
 
 struct Neighbour {
-  double skin = kUnset; // [m]; unset = 0.2 * smallest diameter (resolved by the loader)
+  double skin = kUnset; // [m]; unset = 0.2 x the smallest diameter (resolved by Simulation)
 };
 
 enum class StageKind {

@@ -35,7 +35,7 @@ public:
   void rebuild(std::vector<std::int32_t> new_i, std::vector<std::int32_t> new_j,
                std::size_t particle_count);
 
-  std::int64_t active_count() const; // pairs with non-zero normal force or overlap history
+  std::int64_t active_count() const; // pairs whose total normal force is positive
 
 private:
   void build_particle_index(std::size_t particle_count);

@@ -12,8 +12,8 @@ double damping_ratio_eq25(double restitution);
 // ratio r_n, total force clipped at zero. Independent of mass, stiffness and impact speed.
 double restitution_of_law(double damping_ratio, double kn_over_kun);
 
-// The r_n for which restitution_of_law gives e (bisection); 0 if hysteresis alone already gives
-// less than e is impossible: throws std::invalid_argument when e exceeds sqrt(kn/kun).
+// The r_n for which restitution_of_law gives e (bisection). Hysteresis alone already gives
+// sqrt(kn/kun): a larger e is impossible and throws std::invalid_argument.
 double damping_ratio_exact(double restitution, double kn_over_kun);
 
 double damping_ratio(const Damping& damping, double kn_over_kun);

@@ -3,6 +3,7 @@
 // printed.
 
 #include "io/hdf5_reader.hpp"
+#include "io/hdf5_error.hpp"
 
 #include <H5Cpp.h>
 
@@ -22,25 +23,8 @@ namespace {
 
 constexpr int kFormatVersion = 1;
 
-herr_t collect_innermost(unsigned n, const H5E_error2_t* err, void* client) {
-  if (n == 0 && err != nullptr && err->desc != nullptr)
-    *static_cast<std::string*>(client) = err->desc;
-  return 0;
-}
-
-// The most specific message on the HDF5 error stack (or the exception's own message).
 std::string hdf5_detail(const H5::Exception& e) {
-  std::string desc;
-  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, collect_innermost, &desc);
-  H5Eclear2(H5E_DEFAULT);
-  const std::string key = "error message = '";
-  if (const auto at = desc.find(key); at != std::string::npos) {
-    const auto begin = at + key.size();
-    const auto end = desc.find('\'', begin);
-    if (end != std::string::npos && end > begin) return desc.substr(begin, end - begin);
-  }
-  if (const auto comma = desc.find(", "); comma != std::string::npos) desc.resize(comma);
-  return desc.empty() ? e.getDetailMsg() : desc;
+  return hdf5_error_detail(e.getDetailMsg());
 }
 
 std::string type_class_name(H5T_class_t c) {

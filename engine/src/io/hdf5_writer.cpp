@@ -17,6 +17,7 @@
 //    PATH.partial keeps what had reached the disk.
 
 #include "io/hdf5_writer.hpp"
+#include "io/hdf5_error.hpp"
 
 #include <fcntl.h>
 #include <hdf5.h>
@@ -88,27 +89,8 @@ private:
   Closer closer_ = nullptr;
 };
 
-herr_t collect_innermost(unsigned n, const H5E_error2_t* err, void* client) {
-  if (n == 0 && err != nullptr && err->desc != nullptr)
-    *static_cast<std::string*>(client) = err->desc;
-  return 0;
-}
-
-// The most specific message on the HDF5 error stack, shortened to the operating-system error when
-// HDF5 reports one ("... errno = 28, error message = 'No space left on device', ..."). Clears the
-// stack.
 std::string hdf5_detail() {
-  std::string desc;
-  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, collect_innermost, &desc);
-  H5Eclear2(H5E_DEFAULT);
-  const std::string key = "error message = '";
-  if (const auto at = desc.find(key); at != std::string::npos) {
-    const auto begin = at + key.size();
-    const auto end = desc.find('\'', begin);
-    if (end != std::string::npos && end > begin) return desc.substr(begin, end - begin);
-  }
-  if (const auto comma = desc.find(", "); comma != std::string::npos) desc.resize(comma);
-  return desc.empty() ? "HDF5 error" : desc;
+  return hdf5_error_detail("HDF5 error");
 }
 
 } // namespace

@@ -3,6 +3,7 @@
 // attributes and dataset sizes, never the per-particle arrays.
 
 #include "io/result_info.hpp"
+#include "io/hdf5_error.hpp"
 
 #include <H5Cpp.h>
 
@@ -103,7 +104,8 @@ public:
   }
   [[noreturn]] void fail_hdf5(const std::string& where, const H5::Exception& e) const {
     H5Eclear2(H5E_DEFAULT);
-    throw ConfigError(path_ + ": " + where + ": cannot read: " + e.getDetailMsg());
+    throw ConfigError(path_ + ": " + where +
+                      ": cannot read: " + hdf5_error_detail(e.getDetailMsg()));
   }
 
   H5::Group group(const std::string& where) const {

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/scratch_files.hpp"
+
 #include <cctype>
 #include <cstdint>
 #include <filesystem>
@@ -22,33 +24,13 @@ using mhdem::io::read_particle_csv;
 
 namespace {
 
-const std::string kDataDir = std::string(MHDEM_IO_TEST_DIR) + "/data_yaml/";
-
+using mhdem::test::config_error;
+using mhdem::test::write_file;
 fs::path scratch_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::string name = std::string(info->test_suite_name()) + "_" + info->name();
-  for (char& c : name)
-    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-  const fs::path dir =
-      fs::temp_directory_path() / ("mhdem_test_io_csv_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return mhdem::test::scratch_dir("mhdem_test_io_csv_");
 }
 
-std::string write_file(const fs::path& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary) << bytes;
-  return path.string();
-}
-
-template <class F> std::string config_error(F f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+const std::string kDataDir = std::string(MHDEM_IO_TEST_DIR) + "/data_yaml/";
 
 std::string csv_error(const std::string& path) {
   return config_error([&] { read_particle_csv(path); });

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/scratch_files.hpp"
+
 #include <algorithm>
 #include <bit>
 #include <cctype>
@@ -29,38 +31,16 @@ using mhdem::io::load_scene;
 
 namespace {
 
+using mhdem::test::config_error;
+using mhdem::test::write_file;
+fs::path scratch_dir() {
+  return mhdem::test::scratch_dir("mhdem_test_io_yaml_");
+}
+
 const std::string kTestDir = MHDEM_IO_TEST_DIR;
 const std::string kGoodScene = kTestDir + "/good_scene.yaml";
 const std::string kMinimalScene = kTestDir + "/data_yaml/minimal_scene.yaml";
 const std::string kCsvScene = kTestDir + "/data_yaml/csv_scene.yaml";
-
-// A fresh directory for the files one test writes.
-fs::path scratch_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::string name = std::string(info->test_suite_name()) + "_" + info->name();
-  for (char& c : name)
-    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-  const fs::path dir =
-      fs::temp_directory_path() / ("mhdem_test_io_yaml_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string write_file(const fs::path& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary) << text;
-  return path.string();
-}
-
-// The what() of the ConfigError thrown by f, or "" if none was thrown.
-template <class F> std::string config_error(F f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 std::uint64_t bits(double v) {
   return std::bit_cast<std::uint64_t>(v);

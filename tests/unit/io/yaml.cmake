@@ -5,6 +5,7 @@ add_executable(test_io_yaml
   ${CMAKE_CURRENT_SOURCE_DIR}/test_particle_csv.cpp
 )
 target_link_libraries(test_io_yaml PRIVATE mhdem_io GTest::gtest_main)
+target_include_directories(test_io_yaml PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(test_io_yaml PRIVATE
   MHDEM_IO_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 gtest_discover_tests(test_io_yaml TEST_PREFIX "io_yaml." DISCOVERY_TIMEOUT 30)
