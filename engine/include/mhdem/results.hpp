@@ -62,7 +62,7 @@ public:
                      const std::vector<SeriesChannel>& channels) = 0;
   virtual void append_series(const std::vector<double>& row) = 0; // one value per channel
   virtual void write_snapshot(const Snapshot& snapshot) = 0;
-  // Attributes on the file root, e.g. a stage summary; written at the end.
+  // Named values of the whole run (the /summary group), e.g. steps per stage.
   virtual void set_summary(const std::string& key, double value) = 0;
   virtual void finish() = 0; // flush, close and make the result visible (rename from .partial)
 };

@@ -14,7 +14,7 @@ namespace mhdem::io {
 struct LoadedScene {
   Scene scene;
   std::map<std::string, int>
-      lines; // key path ("stages.0.end.duration") -> 1-based line in the file
+      lines; // key path ("stages.0.end.duration") -> 1-based line; 0 = from --set
 
   // Throws ConfigError located at key_path (or its nearest ancestor that has a line).
   [[noreturn]] void fail(const std::string& key_path, const std::string& expected,

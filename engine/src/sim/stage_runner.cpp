@@ -13,7 +13,6 @@ namespace {
 constexpr std::int64_t kCheckEvery = 50; // steps between end-criterion checks
 
 struct Recorder {
-  const Scene& scene;
   Simulation& sim;
   ResultSink& sink;
   int stage_index = 0;
@@ -114,7 +113,7 @@ std::vector<SeriesChannel> series_channels() {
 }
 
 void run_stages(const Scene& scene, Simulation& sim, ResultSink& sink, Progress& progress) {
-  Recorder rec{scene, sim, sink};
+  Recorder rec{sim, sink};
   const Outputs& out = scene.outputs;
   if (out.snapshot_at_start) sink.write_snapshot(sim.snapshot("start", ""));
   rec.series_row();
