@@ -15,6 +15,9 @@ add_library(mhdem_core STATIC
   src/sim/simulation.cpp
   src/sim/progress.cpp
   src/sim/stage_runner.cpp
+  src/measure/loops.cpp
+  src/measure/contact_stress.cpp
+  src/protocol/ucm_generator.cpp
 )
 target_link_libraries(mhdem_core PUBLIC mhdem_headers OpenMP::OpenMP_CXX)
 

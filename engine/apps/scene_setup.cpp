@@ -38,6 +38,14 @@ std::string describe(double v) {
   return o.str();
 }
 
+// A cyclic amplitude given as a fraction of q_f may take q_f from an earlier monotonic result.
+void resolve_peak_strengths(io::LoadedScene& loaded) {
+  for (Stage& st : loaded.scene.stages)
+    if (st.kind == StageKind::cyclic && st.amplitude == CyclicAmplitude::fraction_of_qf &&
+        std::isnan(st.q_f))
+      st.q_f = io::read_summary(st.q_f_from, "q_f");
+}
+
 } // namespace
 
 PreparedRun prepare_run(const std::string& scene_path, const std::vector<std::string>& overrides) {
@@ -50,6 +58,7 @@ PreparedRun prepare_run(const std::string& scene_path, const std::vector<std::st
     run.loaded.fail("particles", problem.substr(9, comma - 9), problem.substr(comma + 6));
   }
   Scene& scene = run.loaded.scene;
+  resolve_peak_strengths(run.loaded);
   run.simulation = std::make_unique<Simulation>(scene, run.particles);
   scene.neighbour.skin = run.simulation->skin();
   if (!scene.time_step.automatic) {

@@ -19,3 +19,17 @@ set_tests_properties(scene_reload_snapshot_runs PROPERTIES FIXTURES_REQUIRED dem
 add_test(NAME scene_reload_snapshot_info COMMAND $<TARGET_FILE:mhdem> info ${CMAKE_CURRENT_BINARY_DIR}/reload_snapshot.h5)
 set_tests_properties(scene_reload_snapshot_info PROPERTIES DEPENDS scene_reload_snapshot_runs
   PASS_REGULAR_EXPRESSION "1000 particles")
+
+# The protocol example scenes (issue 3): each runs to its end and its HDF5 holds the
+# macroscopic series, the monotonic peak and the cycle table.
+foreach(example specimen_consolidate monotonic_dry cyclic_dry)
+  add_test(NAME example_${example}
+    COMMAND $<TARGET_FILE:mhdem> run ${PROJECT_SOURCE_DIR}/configs/scenes/${example}.yaml
+            -o ${CMAKE_CURRENT_BINARY_DIR}/${example}.h5 --quiet)
+  set_tests_properties(example_${example} PROPERTIES FIXTURES_SETUP example_${example} TIMEOUT 1200
+    LABELS protocol)
+  add_test(NAME example_${example}_result
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_example_result.py ${example}
+            ${CMAKE_CURRENT_BINARY_DIR}/${example}.h5)
+  set_tests_properties(example_${example}_result PROPERTIES FIXTURES_REQUIRED example_${example})
+endforeach()

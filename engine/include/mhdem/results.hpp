@@ -16,6 +16,13 @@ struct SeriesChannel {
   std::string description;
 };
 
+struct TableColumn {
+  std::string name;
+  std::string unit;
+  std::string description;
+  std::vector<double> values;
+};
+
 struct ParticleSnapshot {
   std::vector<std::int64_t> id;
   std::vector<double> x, y, r, vx, vy, omega, fx, fy, torque; // SI
@@ -64,6 +71,8 @@ public:
   virtual void write_snapshot(const Snapshot& snapshot) = 0;
   // Named values of the whole run (the /summary group), e.g. steps per stage.
   virtual void set_summary(const std::string& key, double value) = 0;
+  // A table of equal-length columns under /<name>, e.g. /cycles (one row per loading cycle).
+  virtual void write_table(const std::string& name, const std::vector<TableColumn>& columns) = 0;
   virtual void finish() = 0; // flush, close and make the result visible (rename from .partial)
 };
 

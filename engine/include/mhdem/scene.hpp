@@ -77,8 +77,14 @@ struct Neighbour {
 };
 
 enum class StageKind {
-  move_walls, // walls move at prescribed velocities until an end criterion
-  relax,      // walls fixed until the unbalanced-force ratio falls below a tolerance
+  move_walls,     // walls move at prescribed velocities until an end criterion
+  relax,          // walls fixed until the unbalanced-force ratio falls below a tolerance
+  generate,       // UCM specimen: the disks are placed and compacted layer by layer (§5.2)
+  consolidate,    // four stress-servoed walls reach an isotropic stress (§7.1, §7.2)
+  monotonic,      // axial compression at a strain rate, lateral walls hold sigma_3 (§7.1)
+  cyclic,         // axial loading reversed at +-q_cyc, lateral walls hold sigma_3 (§7.3)
+  hold,           // walls fixed (or servoed at their current stress) for a duration
+  activate_bonds, // MH bonds (issue 4): declared now, a config error until the bond model lands
 };
 
 struct StageEnd {
@@ -86,6 +92,28 @@ struct StageEnd {
   double porosity = kUnset;               // stop when porosity <= this
   double unbalanced_force_ratio = kUnset; // stop when ratio <= this
   double min_duration = 0.0;              // criteria other than duration apply only after this [s]
+  double axial_strain = kUnset;           // monotonic: stop at this axial strain (stage start = 0)
+  bool past_peak = false;                 // monotonic: stop once q has fallen 10 % below its peak
+  int cycles = 0;                         // cyclic: stop after this many cycles (0 = no limit)
+  bool liquefaction = true;               // cyclic: stop at the liquefaction criterion
+};
+
+// UCM generation (physics.md §5.2): layer n is compacted to e_t (1 + U_n),
+// U_n = U_1 [1 - (n - 1)/(N_L - 1)]^p.
+struct UcmSettings {
+  int layers = 5;                // N_L
+  double undercompaction = 0.15; // U_1
+  double exponent = 2.0;         // p (1 = linear criterion)
+  double void_ratio = 0.25;      // target planar void ratio e_t of the whole specimen
+  double aspect_ratio = 2.0;     // specimen height / width
+  double compaction_speed = 0.1; // [m/s] temporary top wall (slow enough for homogeneous layers)
+  double layer_unbalanced_force_ratio = 1e-4; // equilibrium of each compacted layer
+};
+
+enum class CyclicAmplitude {
+  value,          // q_cyc given in Pa
+  fraction_of_qf, // q_cyc = fraction x q_f (q_f given, or read from an earlier monotonic result)
+  stress_ratio,   // q_cyc = 2 x CSR x sigma'_c
 };
 
 struct Stage {
@@ -96,6 +124,37 @@ struct Stage {
   double friction = kUnset;                       // overrides mu^p during this stage
   StageEnd end;
   std::int64_t max_steps = 1000000; // the stage fails loudly if its end criterion is not met
+
+  UcmSettings ucm; // generate
+
+  // consolidate: isotropic effective stress target; monotonic/cyclic: lateral sigma'_3 (unset =
+  // the mean lateral wall stress at the stage start); hold: servo at this stress if set.
+  double stress = kUnset;          // [Pa], compression +
+  double stress_tolerance = 0.005; // consolidate: relative tolerance on every wall stress
+
+  // monotonic / cyclic: axial strain rate of the physical test and the loading-rate multiplier.
+  double strain_rate = kUnset;    // [1/s], compression +
+  double time_scale = 1.0;        // simulated rate = strain_rate x time_scale
+  double inertial_warning = 1e-3; // inertial number above which a warning is printed
+  double inertial_error = 1e-2;   // inertial number above which the run stops
+
+  // cyclic amplitude
+  CyclicAmplitude amplitude = CyclicAmplitude::fraction_of_qf;
+  double q_cyc = kUnset;              // [Pa] (amplitude: value)
+  double q_cyc_fraction = 5.0 / 6.0;  // (amplitude: fraction_of_qf)
+  double q_f = kUnset;                // [Pa]; unset = read /summary/q_f of q_f_from
+  std::string q_f_from;               // resolved path of an earlier result with a monotonic stage
+  double stress_ratio = kUnset;       // CSR (amplitude: stress_ratio)
+  double liquefaction_strain = 0.05;  // double-amplitude axial strain criterion
+  double liquefaction_p_ratio = 0.05; // p' <= this x p'_0 criterion
+};
+
+struct Servo {
+  double alpha = 0.1; // gain of G = alpha A_w / (K_n^w N_c,w dt) (§7.2); 0.5 oscillates here
+  double max_velocity = 0.05; // [m/s] cap on servo wall speed
+  // Integral action on the lateral walls of shear stages, per step as a fraction of the
+  // proportional velocity: removes the lag v/G of a wall that must keep moving.
+  double integral_gain = 0.01;
 };
 
 struct Outputs {
@@ -118,6 +177,7 @@ struct Scene {
   Effects effects;
   TimeStep time_step;
   Neighbour neighbour;
+  Servo servo;
   std::vector<Stage> stages;
   Outputs outputs;
 };

@@ -10,11 +10,6 @@ namespace mhdem {
 
 namespace {
 
-// Uniform on [0, 1) from the top 53 bits: the same sequence with every standard library.
-double unit_uniform(std::mt19937_64& rng) {
-  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
-}
-
 class PlacementGrid {
 public:
   PlacementGrid(const Box& box, double cell)
@@ -58,12 +53,18 @@ InitialParticles generate_particles(const ParticleSource& s, const Box& box, std
   std::vector<double> radii(static_cast<std::size_t>(s.count));
   for (double& r : radii) r = 0.5 * (s.d_min + (s.d_max - s.d_min) * unit_uniform(rng));
   std::sort(radii.begin(), radii.end(), std::greater<>());
+  return place_disks(radii, box, rng);
+}
 
+InitialParticles place_disks(const std::vector<double>& radii, const Box& box,
+                             std::mt19937_64& rng) {
+  double d_max = 0.0;
+  for (double r : radii) d_max = std::max(d_max, 2.0 * r);
   InitialParticles p;
   p.x.reserve(radii.size());
   p.y.reserve(radii.size());
   p.r.reserve(radii.size());
-  PlacementGrid grid(box, s.d_max);
+  PlacementGrid grid(box, d_max);
   constexpr int kAttempts = 20000;
   for (std::size_t k = 0; k < radii.size(); ++k) {
     const double r = radii[k];
@@ -81,7 +82,7 @@ InitialParticles generate_particles(const ParticleSource& s, const Box& box, std
     }
     if (!placed)
       throw std::runtime_error("could not place disk " + std::to_string(k + 1) + " of " +
-                               std::to_string(s.count) + " without overlap after " +
+                               std::to_string(radii.size()) + " without overlap after " +
                                std::to_string(kAttempts) +
                                " attempts: enlarge the walls or lower particles.count");
   }

@@ -4,9 +4,11 @@
 
 #include "io/hdf5_reader.hpp"
 #include "io/hdf5_error.hpp"
+#include "io/hdf5_writer.hpp" // kReservedTopLevelNames
 
 #include <H5Cpp.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -44,6 +46,46 @@ std::string join(const std::vector<std::string>& items) {
   std::string out;
   for (const std::string& s : items) out += (out.empty() ? "" : ", ") + s;
   return out;
+}
+
+// Concatenation by append: avoids GCC 12's false -Wrestrict on `"literal" + s` at -O3 (PR 105329).
+template <class... Parts> std::string cat(const Parts&... parts) {
+  std::string out;
+  (out.append(parts), ...);
+  return out;
+}
+
+bool is_reserved(const std::string& name) {
+  return std::find(kReservedTopLevelNames.begin(), kReservedTopLevelNames.end(), name) !=
+         kReservedTopLevelNames.end();
+}
+
+// What a missing table or summary key would have come from, for the error message; "" if unknown.
+std::string known_writer(const std::string& name) {
+  if (name == "cycles") return "a run with a cyclic stage writes it";
+  if (name == "q_f" || name == "q_f_strain") return "a run with a monotonic stage writes it";
+  return "";
+}
+
+// "(a run with a cyclic stage writes it)" or "(the file has a, b)" or "(the file has none)".
+std::string missing_hint(const std::string& name, const std::vector<std::string>& present) {
+  std::string hint = known_writer(name);
+  if (hint.empty())
+    hint = present.empty() ? std::string("the file has none") : cat("the file has ", join(present));
+  return cat("(", hint, ")");
+}
+
+std::vector<std::string> split_commas(const std::string& text) {
+  std::vector<std::string> out;
+  if (text.empty()) return out;
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', begin);
+    out.push_back(
+        text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin));
+    if (comma == std::string::npos) return out;
+    begin = comma + 1;
+  }
 }
 
 // An open, validated result file. Every method names the file and the HDF5 path in its errors.
@@ -205,26 +247,22 @@ public:
   // Names of the members of a group, in creation order when the file tracks it (mhdem does).
   std::vector<std::string> members(const std::string& where) const {
     const H5::Group g = group(where);
-    const hid_t id = g.getId();
     H5G_info_t info;
-    if (H5Gget_info(id, &info) < 0) hdf5_failure(where, H5::GroupIException("H5Gget_info", ""));
-    for (H5_index_t index : {H5_INDEX_CRT_ORDER, H5_INDEX_NAME}) {
-      std::vector<std::string> names;
-      for (hsize_t k = 0; k < info.nlinks; ++k) {
-        const ssize_t len =
-            H5Lget_name_by_idx(id, ".", index, H5_ITER_INC, k, nullptr, 0, H5P_DEFAULT);
-        if (len < 0) break;
-        std::string name(static_cast<std::size_t>(len) + 1, '\0');
-        H5Lget_name_by_idx(id, ".", index, H5_ITER_INC, k, name.data(), name.size(), H5P_DEFAULT);
-        name.resize(static_cast<std::size_t>(len));
-        names.push_back(std::move(name));
-      }
-      if (names.size() == info.nlinks) {
-        H5Eclear2(H5E_DEFAULT);
-        return names;
-      }
+    if (H5Gget_info(g.getId(), &info) < 0)
+      hdf5_failure(where, H5::GroupIException("H5Gget_info", ""));
+    return names_by_index(g.getId(), where, info.nlinks, H5Lget_name_by_idx);
+  }
+
+  // Names of the attributes of an object, in creation order when tracked (mhdem's /summary does).
+  std::vector<std::string> attribute_names(const H5::H5Object& object,
+                                           const std::string& where) const {
+    int count = 0;
+    try {
+      count = object.getNumAttrs();
+    } catch (const H5::Exception& e) {
+      hdf5_failure(where, e);
     }
-    hdf5_failure(where, H5::GroupIException("H5Lget_name_by_idx", "cannot list the group"));
+    return names_by_index(object.getId(), where, static_cast<hsize_t>(count), H5Aget_name_by_idx);
   }
 
   int snapshot_count() const {
@@ -256,9 +294,47 @@ public:
   const H5::H5File& file() const { return file_; }
 
 private:
+  // Link names (H5Lget_name_by_idx) or attribute names (H5Aget_name_by_idx) of an object.
+  using NameByIndex = ssize_t (*)(hid_t, const char*, H5_index_t, H5_iter_order_t, hsize_t, char*,
+                                  size_t, hid_t);
+  std::vector<std::string> names_by_index(hid_t id, const std::string& where, hsize_t count,
+                                          NameByIndex get) const {
+    for (H5_index_t index : {H5_INDEX_CRT_ORDER, H5_INDEX_NAME}) {
+      std::vector<std::string> names;
+      for (hsize_t k = 0; k < count; ++k) {
+        const ssize_t len = get(id, ".", index, H5_ITER_INC, k, nullptr, 0, H5P_DEFAULT);
+        if (len < 0) break;
+        std::string name(static_cast<std::size_t>(len) + 1, '\0');
+        get(id, ".", index, H5_ITER_INC, k, name.data(), name.size(), H5P_DEFAULT);
+        name.resize(static_cast<std::size_t>(len));
+        names.push_back(std::move(name));
+      }
+      if (names.size() == count) {
+        H5Eclear2(H5E_DEFAULT);
+        return names;
+      }
+    }
+    hdf5_failure(where, H5::GroupIException("H5Lget_name_by_idx", "cannot list the group"));
+  }
+
   std::string path_;
   H5::H5File file_;
 };
+
+// Top-level groups other than the schema's own, by name.
+std::vector<std::string> tables_of(const ResultFile& f) {
+  std::vector<std::string> tables;
+  for (const std::string& name : f.members("/")) {
+    if (is_reserved(name)) continue;
+    try {
+      if (f.file().childObjType(name) == H5O_TYPE_GROUP) tables.push_back(name);
+    } catch (const H5::Exception& e) {
+      f.hdf5_failure(cat("/", name), e);
+    }
+  }
+  std::sort(tables.begin(), tables.end());
+  return tables;
+}
 
 template <class T>
 void expect_length(const ResultFile& f, const std::string& where, const std::vector<T>& v,
@@ -378,6 +454,75 @@ std::string read_config_text(const std::string& path) {
     return text;
   } catch (const H5::Exception& e) {
     f.hdf5_failure(where, e);
+  }
+}
+
+std::vector<TableColumn> read_table(const std::string& path, const std::string& name) {
+  const ResultFile f(path);
+  const std::string where = cat("/", name);
+  if (name.empty() || name == "." || name.find('/') != std::string::npos)
+    f.fail(where, "a table name (non-empty, without '/')", cat("\"", name, "\""));
+  if (is_reserved(name)) f.fail(where, "a table", cat("the schema's ", where, " (not a table)"));
+  if (!f.has(where))
+    f.fail(where, cat("a table ", name, " ", missing_hint(name, tables_of(f))), "none");
+  const H5::Group g = f.group(where, "a table (a group)");
+  const std::string column_list = f.string_attribute(g, where, "columns");
+  const std::int64_t rows = f.int_attribute(g, where, "rows");
+  if (rows < 0) f.fail(where + "@rows", "a row count >= 0", std::to_string(rows));
+  const std::vector<std::string> names = split_commas(column_list);
+  if (names.empty()) f.fail(where + "@columns", "at least one column name", "\"\"");
+  std::vector<TableColumn> columns;
+  for (const std::string& column : names) {
+    const std::string cw = where + "/" + column;
+    if (column.empty())
+      f.fail(where + "@columns", "non-empty column names", cat("\"", column_list, "\""));
+    TableColumn c;
+    c.name = column;
+    c.values = f.array<double>(cw);
+    expect_length(f, cw, c.values, static_cast<std::size_t>(rows), where + "@rows");
+    const H5::DataSet ds = f.dataset(cw);
+    c.unit = f.string_attribute(ds, cw, "unit");
+    try {
+      if (ds.attrExists("description")) c.description = f.string_attribute(ds, cw, "description");
+    } catch (const H5::Exception& e) {
+      f.hdf5_failure(cw + "@description", e);
+    }
+    columns.push_back(std::move(c));
+  }
+  return columns;
+}
+
+std::vector<std::string> table_names(const std::string& path) {
+  return tables_of(ResultFile(path));
+}
+
+double read_summary(const std::string& path, const std::string& key) {
+  const ResultFile f(path);
+  const std::string where = "/summary";
+  const H5::Group g = f.group(where);
+  if (key.empty()) f.fail(where, "a summary key", "\"\"");
+  bool exists = false;
+  try {
+    exists = g.attrExists(key);
+  } catch (const H5::Exception& e) {
+    f.hdf5_failure(where + "@" + key, e);
+  }
+  if (!exists)
+    f.fail(where + "@" + key,
+           cat("a summary value ", key, " ", missing_hint(key, f.attribute_names(g, where))),
+           "none");
+  return f.double_attribute(g, where, key);
+}
+
+bool has_summary(const std::string& path, const std::string& key) {
+  const ResultFile f(path);
+  const std::string where = "/summary";
+  const H5::Group g = f.group(where);
+  if (key.empty()) return false;
+  try {
+    return g.attrExists(key);
+  } catch (const H5::Exception& e) {
+    f.hdf5_failure(where + "@" + key, e);
   }
 }
 

@@ -31,6 +31,7 @@
 #include <filesystem>
 #include <set>
 #include <string>
+#include <string_view>
 #include <system_error>
 #include <utility>
 #include <vector>
@@ -114,6 +115,7 @@ struct Hdf5Writer::Impl {
   hsize_t written_rows = 0;
   std::int64_t snapshot_count = 0;
   std::set<std::string> summary_keys;
+  std::set<std::string> table_names;
 
   explicit Impl(std::string p)
       : path(std::move(p))
@@ -586,6 +588,64 @@ void Hdf5Writer::set_summary(const std::string& key, double value) {
                                &value, "/summary");
       w.summary_keys.insert(key);
     }
+  } catch (...) {
+    w.abandon();
+    throw;
+  }
+}
+
+void Hdf5Writer::write_table(const std::string& name, const std::vector<TableColumn>& columns) {
+  Impl& w = *impl_;
+  w.require_open("write_table()");
+
+  // Validate everything before writing anything, so a bad table leaves no half-written group.
+  if (name.empty() || name == "." || name.find('/') != std::string::npos)
+    w.misuse("table name: expected a non-empty name without '/', got \"" + name + "\"");
+  if (std::find(kReservedTopLevelNames.begin(), kReservedTopLevelNames.end(), name) !=
+      kReservedTopLevelNames.end()) {
+    std::string reserved;
+    for (std::string_view r : kReservedTopLevelNames) {
+      if (!reserved.empty()) reserved += ", ";
+      reserved += r;
+    }
+    w.misuse("table name: expected a name other than " + reserved + " (reserved), got \"" + name +
+             "\"");
+  }
+  const std::string group = std::string("/") + name;
+  if (w.table_names.count(name) != 0)
+    w.misuse(group + ": expected each table to be written once, got a second write_table()");
+  if (columns.empty()) w.misuse(group + ": expected at least one column, got none");
+  std::set<std::string> names;
+  std::string joined; // the @columns attribute
+  for (std::size_t k = 0; k < columns.size(); ++k) {
+    const std::string& c = columns[k].name;
+    const std::string where = group + " column " + std::to_string(k);
+    if (c.empty() || c == "." || c.find_first_of("/,") != std::string::npos)
+      w.misuse(where + ": expected a non-empty name without '/' or ',', got \"" + c + "\"");
+    if (!names.insert(c).second)
+      w.misuse(where + ": expected unique column names, got \"" + c + "\" twice");
+    if (!joined.empty()) joined += ',';
+    joined += c;
+  }
+  const std::size_t rows = columns.front().values.size();
+  for (const TableColumn& c : columns)
+    if (c.values.size() != rows)
+      w.misuse(group + "/" + c.name + ": expected " + std::to_string(rows) + " values (as " +
+               group + "/" + columns.front().name + "), got " + std::to_string(c.values.size()));
+
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  try {
+    Handle g = w.create_group(w.file.get(), name.c_str(), group, true);
+    for (const TableColumn& c : columns) {
+      Handle ds = w.write_array(g.get(), c.name.c_str(), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
+                                c.values.data(), rows, c.unit.c_str(), group);
+      w.write_string_attribute(ds.get(), "description", c.description, group + "/" + c.name);
+    }
+    // Written last: a table with both attributes is complete.
+    w.write_string_attribute(g.get(), "columns", joined, group);
+    const auto row_count = static_cast<std::int64_t>(rows);
+    w.write_scalar_attribute(g.get(), "rows", H5T_STD_I64LE, H5T_NATIVE_INT64, &row_count, group);
+    w.table_names.insert(name);
   } catch (...) {
     w.abandon();
     throw;

@@ -300,6 +300,32 @@ std::string describe_result(const std::string& path) {
     t.print(out, "  ");
   }
   {
+    const std::vector<std::string> tables = table_names(path);
+    out << "\ntables: " << tables.size() << '\n';
+    for (const std::string& name : tables) {
+      const std::string w = cat("/", name);
+      const H5::Group g = f.group(w);
+      if (!g.attrExists("columns") || !g.attrExists("rows")) {
+        out << "  " << name << ": incomplete (no @columns or @rows)\n";
+        continue;
+      }
+      const std::string rows = f.value(g, w, "rows");
+      std::vector<std::string> columns;
+      std::istringstream list(f.text(g, w, "columns"));
+      for (std::string c; std::getline(list, c, ',');) columns.push_back(c);
+      out << "  " << name << ": " << rows << (rows == "1" ? " row, " : " rows, ") << columns.size()
+          << (columns.size() == 1 ? " column" : " columns") << '\n';
+      Table t;
+      for (const std::string& c : columns) {
+        const std::string cw = cat(w, "/", c);
+        const H5::DataSet ds = f.dataset(cw);
+        t.add({c, cat("[", f.text(ds, cw, "unit"), "]"),
+               ds.attrExists("description") ? f.text(ds, cw, "description") : std::string()});
+      }
+      t.print(out, "    ");
+    }
+  }
+  {
     const H5::Group g = f.group("/summary");
     const auto count = static_cast<hsize_t>(g.getNumAttrs());
     const std::vector<std::string> keys = f.names(g, "/summary", count, H5Aget_name_by_idx);

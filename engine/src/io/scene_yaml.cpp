@@ -37,6 +37,7 @@ namespace fs = std::filesystem;
 constexpr const char* kDocumentPath = "(document)";  // the key path shown for the whole file
 constexpr const char* kOverrideFile = "--set";       // the FILE shown for errors in overrides
 constexpr std::int64_t kMaxCount = 10000000;         // generate: at most this many disks
+constexpr std::int64_t kMaxUcmLayers = 100;          // ucm.layers: at most this many layers
 constexpr std::uintmax_t kMaxSceneBytes = 64u << 20; // a scene file is small; refuse huge files
 constexpr std::size_t kMaxShown = 60;                // characters of user text quoted in messages
 
@@ -324,6 +325,50 @@ struct Field {
   std::string path;
 };
 
+const char* kind_name(StageKind k) {
+  switch (k) {
+  case StageKind::move_walls:
+    return "move_walls";
+  case StageKind::relax:
+    return "relax";
+  case StageKind::generate:
+    return "generate";
+  case StageKind::consolidate:
+    return "consolidate";
+  case StageKind::monotonic:
+    return "monotonic";
+  case StageKind::cyclic:
+    return "cyclic";
+  case StageKind::hold:
+    return "hold";
+  case StageKind::activate_bonds:
+    return "activate_bonds";
+  }
+  return "relax";
+}
+
+const char* amplitude_name(CyclicAmplitude a) {
+  switch (a) {
+  case CyclicAmplitude::value:
+    return "value";
+  case CyclicAmplitude::fraction_of_qf:
+    return "fraction_of_qf";
+  case CyclicAmplitude::stress_ratio:
+    return "stress_ratio";
+  }
+  return "fraction_of_qf";
+}
+
+// True if the first stage of the (not yet checked) tree is a generate stage: then UCM sizes the
+// box and `walls` must be absent. The stages themselves are checked later.
+bool first_stage_is_generate(const YAML::Node& stages) {
+  if (!stages.IsDefined() || !stages.IsSequence() || stages.size() == 0) return false;
+  const YAML::Node first = stages[0];
+  if (!first.IsMap()) return false;
+  const YAML::Node kind = map_child(first, "kind");
+  return kind.IsScalar() && kind.Scalar() == "generate";
+}
+
 class Converter;
 
 // A YAML mapping whose keys are checked against a list of allowed names.
@@ -444,10 +489,14 @@ private:
   void effects(const Field& f);
   void time_step(const Field& f);
   void neighbour(const Field& f);
+  void servo(const Field& f);
   void stages(const Field& f);
-  Stage stage(const Field& f);
+  Stage stage(const Field& f, std::size_t index);
+  StageKind stage_kind(const Field& f) const;
   void outputs(const Field& f);
-  void check_fit(const MapView& particles) const;
+  void ucm_box(const MapView& particles);
+  void check_fit(const MapView& particles, bool ucm) const;
+  std::string existing_file(const Field& file, const std::string& scene_path) const;
 
   LoadedScene& out_;
   std::vector<std::string> overridden_;
@@ -495,7 +544,7 @@ void Converter::convert(const YAML::Node& root) {
   Scene& s = out_.scene;
   const MapView top(*this, Field{root, ""},
                     {"name", "seed", "thickness", "materials", "damping", "particles", "walls",
-                     "effects", "time_step", "neighbour", "stages", "outputs"});
+                     "effects", "time_step", "neighbour", "servo", "stages", "outputs"});
 
   s.name = text(top.require("name"));
   if (auto f = top.get("seed"))
@@ -505,17 +554,33 @@ void Converter::convert(const YAML::Node& root) {
   if (auto f = top.get("materials")) materials(*f);
   if (auto f = top.get("effects")) effects(*f);
   if (auto f = top.get("damping")) damping(*f);
-  walls(top.require("walls"));
+  // A first stage of kind generate (UCM) sizes the box itself, from the particles and its ucm
+  // block: then there are no walls to give.
+  const auto stages_field = top.get("stages");
+  const bool ucm = stages_field && first_stage_is_generate(stages_field->node);
+  if (ucm) {
+    if (auto f = top.get("walls"))
+      fail(f->path, "no walls when the first stage is generate (UCM sizes the box)", "walls");
+  } else {
+    walls(top.require("walls"));
+  }
   particles(top.require("particles"), s.source_file);
+  if (ucm && s.particles.kind != ParticleSourceKind::generate) {
+    const Field source = particles_view_->require("source");
+    fail(source.path, "generate when the first stage is generate (UCM places the disks)",
+         in_quotes(source.node.Scalar()));
+  }
   if (auto f = top.get("time_step")) time_step(*f);
   if (auto f = top.get("neighbour")) neighbour(*f);
+  if (auto f = top.get("servo")) servo(*f);
   stages(top.require("stages"));
   if (auto f = top.get("outputs")) outputs(*f);
 
   // Consistency between sections.
   if (auto f = top.get("damping"); f && !s.effects.viscous_damping)
     fail(f->path, "the viscous_damping effect to be declared", "no such effect");
-  if (s.particles.kind == ParticleSourceKind::generate) check_fit(*particles_view_);
+  if (ucm) ucm_box(*particles_view_);
+  if (s.particles.kind == ParticleSourceKind::generate) check_fit(*particles_view_, ucm);
   if (std::isnan(s.neighbour.skin) && s.particles.kind == ParticleSourceKind::generate)
     s.neighbour.skin = 0.2 * s.particles.d_min;
 }
@@ -600,7 +665,18 @@ void Converter::particles(const Field& f, const std::string& scene_path) {
   not_applicable("packing_fraction", "source generate");
   if (p.kind == ParticleSourceKind::csv) not_applicable("snapshot", "source snapshot");
 
-  const Field file = m.require("file");
+  p.file = existing_file(m.require("file"), scene_path);
+
+  if (p.kind == ParticleSourceKind::snapshot)
+    if (auto x = m.get("snapshot"))
+      p.snapshot = static_cast<int>(integer_if<std::int64_t>(
+          *x, "an integer >= -1 (-1 = the last snapshot)",
+          [](std::int64_t v) { return v >= -1 && v <= std::numeric_limits<int>::max(); }));
+}
+
+// The resolved path of an existing, readable file: a relative path is relative to the folder of
+// the scene file; the result is absolute and lexically normal.
+std::string Converter::existing_file(const Field& file, const std::string& scene_path) const {
   const std::string given = text(file);
   fs::path resolved(given);
   if (resolved.is_relative()) resolved = fs::path(scene_path).parent_path() / resolved;
@@ -616,21 +692,43 @@ void Converter::particles(const Field& f, const std::string& scene_path) {
   if (!fs::exists(st)) bad_file("no such file");
   if (fs::is_directory(st)) bad_file("a directory");
   if (!std::ifstream(resolved, std::ios::binary)) bad_file("unreadable");
-  p.file = resolved.string();
-
-  if (p.kind == ParticleSourceKind::snapshot)
-    if (auto x = m.get("snapshot"))
-      p.snapshot = static_cast<int>(integer_if<std::int64_t>(
-          *x, "an integer >= -1 (-1 = the last snapshot)",
-          [](std::int64_t v) { return v >= -1 && v <= std::numeric_limits<int>::max(); }));
+  return resolved.string();
 }
 
-void Converter::check_fit(const MapView& m) const {
+// The provisional box of a UCM specimen, {0, W, 0, 2H}: W H = A_s (1 + e_t) with A_s the solid
+// area of the disks (mean squared diameter E[d^2]) and H = aspect_ratio x W.
+void Converter::ucm_box(const MapView& m) {
+  Scene& s = out_.scene;
+  const ParticleSource& p = s.particles;
+  const UcmSettings& u = s.stages.front().ucm;
+  const double mean_d2 = (p.d_min * p.d_min + p.d_min * p.d_max + p.d_max * p.d_max) / 3.0;
+  const double solid_area = static_cast<double>(p.count) * std::numbers::pi * mean_d2 / 4.0;
+  const double width = std::sqrt(solid_area * (1.0 + u.void_ratio) / u.aspect_ratio);
+  const double height = u.aspect_ratio * width;
+  if (!(width > 0.0) || !std::isfinite(2.0 * height))
+    fail(join_path(m.path(), "diameter"),
+         "diameters that give a finite, non-empty UCM box (width " + format_double(width) +
+             " m, height " + format_double(2.0 * height) + " m)",
+         "{min: " + format_double(p.d_min) + ", max: " + format_double(p.d_max) + "}");
+  s.box = Box{0.0, width, 0.0, 2.0 * height};
+}
+
+void Converter::check_fit(const MapView& m, bool ucm) const {
   const Scene& s = out_.scene;
   const ParticleSource& p = s.particles;
   const double area = (s.box.x_max - s.box.x_min) * (s.box.y_max - s.box.y_min);
   const double mean_d2 = (p.d_min * p.d_min + p.d_min * p.d_max + p.d_max * p.d_max) / 3.0;
   const double capacity = p.packing_fraction * area / (std::numbers::pi * mean_d2 / 4.0);
+  if (ucm) {
+    // The box grows with the count: only the packing fraction decides, capacity / count =
+    // 2 packing_fraction (1 + void_ratio). A relative slack absorbs the rounding of the box.
+    if (static_cast<double>(p.count) <= capacity * (1.0 + 1e-12)) return;
+    const double needed = 1.0 / (2.0 * (1.0 + s.stages.front().ucm.void_ratio));
+    fail(join_path(m.path(), "packing_fraction"),
+         "a number >= 1 / (2 (1 + ucm.void_ratio)) = " + format_double(needed) +
+             " (the disks must fit the provisional UCM box, twice the specimen height)",
+         format_double(p.packing_fraction));
+  }
   if (static_cast<double>(p.count) <= capacity) return;
   const double n = std::isnan(capacity) ? 0.0 : std::floor(capacity);
   fail(m.require("count").path,
@@ -699,6 +797,17 @@ void Converter::neighbour(const Field& f) {
     out_.scene.neighbour.skin = number_if(*x, "a number > 0 [m]", positive);
 }
 
+void Converter::servo(const Field& f) {
+  Servo& v = out_.scene.servo;
+  const MapView m(*this, f, {"alpha", "max_velocity", "integral_gain"});
+  if (auto x = m.get("alpha"))
+    v.alpha = number_if(*x, "a number in (0, 1]", [](double a) { return a > 0 && a <= 1; });
+  if (auto x = m.get("max_velocity"))
+    v.max_velocity = number_if(*x, "a number > 0 [m/s]", positive);
+  if (auto x = m.get("integral_gain"))
+    v.integral_gain = number_if(*x, "a number in [0, 1)", [](double a) { return a >= 0 && a < 1; });
+}
+
 void Converter::stages(const Field& f) {
   auto& stages = out_.scene.stages;
   if (!f.node.IsSequence()) fail(f.path, "a list of stages", describe(f.node));
@@ -706,7 +815,7 @@ void Converter::stages(const Field& f) {
   for (std::size_t i = 0; i < f.node.size(); ++i) {
     const Field item{f.node[i], join_path(f.path, std::to_string(i))};
     note(item.path, item.node);
-    Stage st = stage(item);
+    Stage st = stage(item, i);
     for (std::size_t j = 0; j < stages.size(); ++j)
       if (stages[j].name == st.name)
         fail(join_path(item.path, "name"),
@@ -716,19 +825,76 @@ void Converter::stages(const Field& f) {
   }
 }
 
-Stage Converter::stage(const Field& f) {
+StageKind Converter::stage_kind(const Field& f) const {
+  if (f.node.IsScalar() && f.node.Scalar() == "activate_bonds")
+    fail(f.path, "a stage kind this build supports (the MH bond model arrives with issue 4)",
+         "activate_bonds");
+  const std::string k =
+      choice(f, {"move_walls", "relax", "generate", "consolidate", "monotonic", "cyclic", "hold"});
+  for (StageKind kind : {StageKind::move_walls, StageKind::relax, StageKind::generate,
+                         StageKind::consolidate, StageKind::monotonic, StageKind::cyclic})
+    if (k == kind_name(kind)) return kind;
+  return StageKind::hold;
+}
+
+Stage Converter::stage(const Field& f, std::size_t index) {
+  using K = StageKind;
   Stage st;
-  const MapView m(
-      *this, f, {"name", "kind", "wall_velocity", "local_damping", "friction", "end", "max_steps"});
+  const MapView m(*this, f,
+                  {"name",
+                   "kind",
+                   "wall_velocity",
+                   "local_damping",
+                   "friction",
+                   "ucm",
+                   "stress",
+                   "stress_tolerance",
+                   "strain_rate",
+                   "time_scale",
+                   "inertial_warning",
+                   "inertial_error",
+                   "amplitude",
+                   "q_cyc",
+                   "q_cyc_fraction",
+                   "q_f",
+                   "q_f_from",
+                   "stress_ratio",
+                   "liquefaction_strain",
+                   "liquefaction_p_ratio",
+                   "end",
+                   "max_steps"});
   st.name = text(m.require("name"));
-  if (auto x = m.get("kind"))
-    st.kind = choice(*x, {"move_walls", "relax"}) == "move_walls" ? StageKind::move_walls
-                                                                  : StageKind::relax;
+  if (auto x = m.get("kind")) {
+    st.kind = stage_kind(*x);
+    if (st.kind == K::generate && index > 0)
+      fail(x->path,
+           "generate only as the first stage, at most once (it creates the specimen; this is "
+           "stage " +
+               std::to_string(index) + ")",
+           "generate");
+  }
+  const std::string kind = kind_name(st.kind);
+
+  // A key of some stage kinds only: an error on the others.
+  const auto for_kinds = [&](const MapView& v, const char* key, std::initializer_list<K> kinds,
+                             const char* applies_to) {
+    auto x = v.get(key);
+    if (x && std::find(kinds.begin(), kinds.end(), st.kind) == kinds.end())
+      fail(x->path,
+           std::string("no ") + key + " for a " + kind + " stage (it applies to " + applies_to +
+               ")",
+           describe(x->node));
+    return x;
+  };
+  const auto any = [](double) { return true; };
+  const auto fraction_open = [](double v) { return v > 0 && v < 1; };
+  const auto fraction_closed = [](double v) { return v > 0 && v <= 1; };
+
   if (auto x = m.get("wall_velocity")) {
-    if (st.kind == StageKind::relax)
+    if (st.kind == K::relax)
       fail(x->path, "no wall_velocity for a relax stage (its walls are fixed)", describe(x->node));
+    for_kinds(m, "wall_velocity", {K::move_walls}, "move_walls");
     const MapView v(*this, *x, {"left", "right", "bottom", "top"});
-    const auto any = [](double) { return true; };
     if (auto w = v.get("left")) st.wall_velocity[kLeft] = number_if(*w, "a number [m/s]", any);
     if (auto w = v.get("right")) st.wall_velocity[kRight] = number_if(*w, "a number [m/s]", any);
     if (auto w = v.get("bottom")) st.wall_velocity[kBottom] = number_if(*w, "a number [m/s]", any);
@@ -738,27 +904,147 @@ Stage Converter::stage(const Field& f) {
     st.local_damping =
         number_if(*x, "a number in [0, 1)", [](double v) { return v >= 0 && v < 1; });
   if (auto x = m.get("friction")) st.friction = number_if(*x, "a number >= 0", non_negative);
+
+  // generate
+  if (auto x = for_kinds(m, "ucm", {K::generate}, "generate")) {
+    UcmSettings& u = st.ucm;
+    const MapView v(*this, *x,
+                    {"layers", "undercompaction", "exponent", "void_ratio", "aspect_ratio",
+                     "compaction_speed", "layer_unbalanced_force_ratio"});
+    if (auto y = v.get("layers"))
+      u.layers = static_cast<int>(
+          integer_if<std::int64_t>(*y, "an integer in [1, " + std::to_string(kMaxUcmLayers) + "]",
+                                   [](std::int64_t n) { return n >= 1 && n <= kMaxUcmLayers; }));
+    if (auto y = v.get("undercompaction"))
+      u.undercompaction =
+          number_if(*y, "a number in [0, 1)", [](double a) { return a >= 0 && a < 1; });
+    if (auto y = v.get("exponent")) u.exponent = number_if(*y, "a number > 0", positive);
+    if (auto y = v.get("void_ratio")) u.void_ratio = number_if(*y, "a number > 0", positive);
+    if (auto y = v.get("aspect_ratio")) u.aspect_ratio = number_if(*y, "a number > 0", positive);
+    if (auto y = v.get("compaction_speed"))
+      u.compaction_speed = number_if(*y, "a number > 0 [m/s]", positive);
+    if (auto y = v.get("layer_unbalanced_force_ratio"))
+      u.layer_unbalanced_force_ratio = number_if(*y, "a number > 0", positive);
+  }
+
+  // Stresses: consolidate target, monotonic / cyclic lateral stress, hold servo stress.
+  if (auto x = for_kinds(m, "stress", {K::consolidate, K::monotonic, K::cyclic, K::hold},
+                         "consolidate, monotonic, cyclic and hold"))
+    st.stress = number_if(*x, "a number > 0 [Pa]", positive);
+  else if (st.kind == K::consolidate)
+    fail(join_path(f.path, "stress"), "a value for a consolidate stage (its isotropic target) [Pa]",
+         "nothing");
+  if (auto x = for_kinds(m, "stress_tolerance", {K::consolidate}, "consolidate"))
+    st.stress_tolerance =
+        number_if(*x, "a number in (0, 0.5)", [](double v) { return v > 0 && v < 0.5; });
+
+  // Loading rate: monotonic and cyclic.
+  const std::initializer_list<K> loading = {K::monotonic, K::cyclic};
+  if (auto x = for_kinds(m, "strain_rate", loading, "monotonic and cyclic"))
+    st.strain_rate = number_if(*x, "a number > 0 [1/s]", positive);
+  else if (st.kind == K::monotonic || st.kind == K::cyclic)
+    fail(join_path(f.path, "strain_rate"),
+         std::string("a value for a ").append(kind).append(" stage [1/s]"), "nothing");
+  if (auto x = for_kinds(m, "time_scale", loading, "monotonic and cyclic"))
+    st.time_scale = number_if(*x, "a number >= 1", [](double v) { return v >= 1; });
+  const auto warning = for_kinds(m, "inertial_warning", loading, "monotonic and cyclic");
+  if (warning) st.inertial_warning = number_if(*warning, "a number > 0", positive);
+  if (auto x = for_kinds(m, "inertial_error", loading, "monotonic and cyclic")) {
+    const double w = st.inertial_warning;
+    st.inertial_error = number_if(*x, "a number >= inertial_warning (" + format_double(w) + ")",
+                                  [w](double v) { return v >= w; });
+  } else if (warning && st.inertial_warning > st.inertial_error) {
+    fail(warning->path,
+         "a number in (0, " + format_double(st.inertial_error) +
+             "] (at most inertial_error, here its default)",
+         printable(warning->node.Scalar()));
+  }
+
+  // Cyclic amplitude and liquefaction criterion.
+  if (auto x = for_kinds(m, "amplitude", {K::cyclic}, "cyclic")) {
+    const std::string a = choice(*x, {"value", "fraction_of_qf", "stress_ratio"});
+    st.amplitude = a == "value"            ? CyclicAmplitude::value
+                   : a == "fraction_of_qf" ? CyclicAmplitude::fraction_of_qf
+                                           : CyclicAmplitude::stress_ratio;
+  }
+  const auto for_amplitude = [&](const char* key, CyclicAmplitude a) {
+    auto x = for_kinds(m, key, {K::cyclic}, "cyclic");
+    if (x && st.amplitude != a)
+      fail(x->path,
+           std::string("no ") + key + " with amplitude " + amplitude_name(st.amplitude) +
+               " (it applies to amplitude " + amplitude_name(a) + ")",
+           describe(x->node));
+    return x;
+  };
+  const auto q_cyc = for_amplitude("q_cyc", CyclicAmplitude::value);
+  if (q_cyc) st.q_cyc = number_if(*q_cyc, "a number > 0 [Pa]", positive);
+  if (auto x = for_amplitude("q_cyc_fraction", CyclicAmplitude::fraction_of_qf))
+    st.q_cyc_fraction = number_if(*x, "a number in (0, 1]", fraction_closed);
+  const auto q_f = for_amplitude("q_f", CyclicAmplitude::fraction_of_qf);
+  if (q_f) st.q_f = number_if(*q_f, "a number > 0 [Pa]", positive);
+  const auto q_f_from = for_amplitude("q_f_from", CyclicAmplitude::fraction_of_qf);
+  if (q_f_from) {
+    if (q_f)
+      fail(q_f_from->path, "no q_f_from when q_f is given (q_f_from only supplies q_f)",
+           describe(q_f_from->node));
+    st.q_f_from = existing_file(*q_f_from, out_.scene.source_file);
+  }
+  const auto stress_ratio = for_amplitude("stress_ratio", CyclicAmplitude::stress_ratio);
+  if (stress_ratio)
+    st.stress_ratio = number_if(*stress_ratio, "a number in (0, 1]", fraction_closed);
+  if (st.kind == K::cyclic) {
+    if (st.amplitude == CyclicAmplitude::value && !q_cyc)
+      fail(join_path(f.path, "q_cyc"), "a value with amplitude value [Pa]", "nothing");
+    if (st.amplitude == CyclicAmplitude::fraction_of_qf && !q_f && !q_f_from)
+      fail(join_path(f.path, "q_f"), "q_f or q_f_from with amplitude fraction_of_qf", "neither");
+    if (st.amplitude == CyclicAmplitude::stress_ratio && !stress_ratio)
+      fail(join_path(f.path, "stress_ratio"), "a value with amplitude stress_ratio", "nothing");
+  }
+  if (auto x = for_kinds(m, "liquefaction_strain", {K::cyclic}, "cyclic"))
+    st.liquefaction_strain = number_if(*x, "a number > 0", positive);
+  if (auto x = for_kinds(m, "liquefaction_p_ratio", {K::cyclic}, "cyclic"))
+    st.liquefaction_p_ratio = number_if(*x, "a number in (0, 1)", fraction_open);
+
   const auto end = m.get("end");
   if (end) {
     const MapView e(*this, *end,
-                    {"duration", "porosity", "unbalanced_force_ratio", "min_duration"});
+                    {"duration", "porosity", "unbalanced_force_ratio", "min_duration",
+                     "axial_strain", "past_peak", "cycles", "liquefaction"});
     if (auto x = e.get("duration")) st.end.duration = number_if(*x, "a number > 0 [s]", positive);
-    if (auto x = e.get("porosity"))
-      st.end.porosity =
-          number_if(*x, "a number in (0, 1)", [](double v) { return v > 0 && v < 1; });
+    if (auto x = for_kinds(e, "porosity", {K::move_walls, K::relax}, "move_walls and relax"))
+      st.end.porosity = number_if(*x, "a number in (0, 1)", fraction_open);
     if (auto x = e.get("unbalanced_force_ratio"))
       st.end.unbalanced_force_ratio = number_if(*x, "a number > 0", positive);
     if (auto x = e.get("min_duration"))
       st.end.min_duration = number_if(*x, "a number >= 0 [s]", non_negative);
+    if (auto x = for_kinds(e, "axial_strain", {K::monotonic}, "monotonic"))
+      st.end.axial_strain = number_if(*x, "a number in (0, 1)", fraction_open);
+    if (auto x = for_kinds(e, "past_peak", {K::monotonic}, "monotonic"))
+      st.end.past_peak = boolean(*x);
+    if (auto x = for_kinds(e, "cycles", {K::cyclic}, "cyclic"))
+      st.end.cycles = static_cast<int>(
+          integer_if<std::int64_t>(*x, "an integer >= 0 (0 = no limit)", [](std::int64_t v) {
+            return v >= 0 && v <= std::numeric_limits<int>::max();
+          }));
+    if (auto x = for_kinds(e, "liquefaction", {K::cyclic}, "cyclic"))
+      st.end.liquefaction = boolean(*x);
   }
   const std::string end_path = join_path(f.path, "end");
   const std::string got = end ? "neither" : "no end";
-  if (st.kind == StageKind::move_walls && std::isnan(st.end.duration) &&
-      std::isnan(st.end.porosity))
+  if (st.kind == K::move_walls && std::isnan(st.end.duration) && std::isnan(st.end.porosity))
     fail(end_path, "duration or porosity for a move_walls stage", got);
-  if (st.kind == StageKind::relax && std::isnan(st.end.duration) &&
+  if (st.kind == K::relax && std::isnan(st.end.duration) &&
       std::isnan(st.end.unbalanced_force_ratio))
     fail(end_path, "unbalanced_force_ratio or duration for a relax stage", got);
+  if (st.kind == K::monotonic && std::isnan(st.end.axial_strain) && !st.end.past_peak &&
+      std::isnan(st.end.duration))
+    fail(end_path, "axial_strain, past_peak: true or duration for a monotonic stage",
+         end ? "none of them" : "no end");
+  if (st.kind == K::cyclic && st.end.cycles == 0 && !st.end.liquefaction)
+    fail(end_path, "cycles > 0 or liquefaction: true for a cyclic stage",
+         "cycles 0 and liquefaction false");
+  if (st.kind == K::hold && std::isnan(st.end.duration))
+    fail(end_path, "duration for a hold stage", end ? "no duration" : "no end");
   if (auto x = m.get("max_steps"))
     st.max_steps =
         integer_if<std::int64_t>(*x, "an integer > 0", [](std::int64_t v) { return v > 0; });
@@ -880,12 +1166,15 @@ std::string emit_resolved_yaml(const Scene& s) {
   }
   e << EndMap;
 
-  e << Key << "walls" << Value << BeginMap;
-  emit_number(e, "x_min", s.box.x_min);
-  emit_number(e, "x_max", s.box.x_max);
-  emit_number(e, "y_min", s.box.y_min);
-  emit_number(e, "y_max", s.box.y_max);
-  e << EndMap;
+  // A scene whose first stage is generate has no walls: the loader derives the box.
+  if (s.stages.empty() || s.stages.front().kind != StageKind::generate) {
+    e << Key << "walls" << Value << BeginMap;
+    emit_number(e, "x_min", s.box.x_min);
+    emit_number(e, "x_max", s.box.x_max);
+    emit_number(e, "y_min", s.box.y_min);
+    emit_number(e, "y_max", s.box.y_max);
+    e << EndMap;
+  }
 
   e << Key << "effects" << Value << YAML::Flow << YAML::BeginSeq;
   if (s.effects.contacts) e << "contacts";
@@ -906,11 +1195,19 @@ std::string emit_resolved_yaml(const Scene& s) {
     e << EndMap;
   }
 
+  e << Key << "servo" << Value << BeginMap;
+  emit_number(e, "alpha", s.servo.alpha);
+  emit_number(e, "max_velocity", s.servo.max_velocity);
+  emit_number(e, "integral_gain", s.servo.integral_gain);
+  e << EndMap;
+
+  // Each stage with the keys of its kind only (the others are errors there).
   e << Key << "stages" << Value << YAML::BeginSeq;
   for (const Stage& st : s.stages) {
+    const bool loading = st.kind == StageKind::monotonic || st.kind == StageKind::cyclic;
     e << BeginMap;
     e << Key << "name" << Value << YAML::DoubleQuoted << st.name;
-    e << Key << "kind" << Value << (st.kind == StageKind::move_walls ? "move_walls" : "relax");
+    e << Key << "kind" << Value << kind_name(st.kind);
     if (st.kind == StageKind::move_walls) {
       e << Key << "wall_velocity" << Value << YAML::Flow << BeginMap;
       emit_number(e, "left", st.wall_velocity[kLeft]);
@@ -919,14 +1216,63 @@ std::string emit_resolved_yaml(const Scene& s) {
       emit_number(e, "top", st.wall_velocity[kTop]);
       e << EndMap;
     }
+    if (st.kind == StageKind::generate) {
+      e << Key << "ucm" << Value << YAML::Flow << BeginMap;
+      emit_integer(e, "layers", st.ucm.layers);
+      emit_number(e, "undercompaction", st.ucm.undercompaction);
+      emit_number(e, "exponent", st.ucm.exponent);
+      emit_number(e, "void_ratio", st.ucm.void_ratio);
+      emit_number(e, "aspect_ratio", st.ucm.aspect_ratio);
+      emit_number(e, "compaction_speed", st.ucm.compaction_speed);
+      emit_number(e, "layer_unbalanced_force_ratio", st.ucm.layer_unbalanced_force_ratio);
+      e << EndMap;
+    }
     emit_number(e, "local_damping", st.local_damping);
     if (!std::isnan(st.friction)) emit_number(e, "friction", st.friction);
+    if ((loading || st.kind == StageKind::consolidate || st.kind == StageKind::hold) &&
+        !std::isnan(st.stress))
+      emit_number(e, "stress", st.stress);
+    if (st.kind == StageKind::consolidate) emit_number(e, "stress_tolerance", st.stress_tolerance);
+    if (loading) {
+      emit_number(e, "strain_rate", st.strain_rate);
+      emit_number(e, "time_scale", st.time_scale);
+      emit_number(e, "inertial_warning", st.inertial_warning);
+      emit_number(e, "inertial_error", st.inertial_error);
+    }
+    if (st.kind == StageKind::cyclic) {
+      e << Key << "amplitude" << Value << amplitude_name(st.amplitude);
+      switch (st.amplitude) {
+      case CyclicAmplitude::value:
+        emit_number(e, "q_cyc", st.q_cyc);
+        break;
+      case CyclicAmplitude::fraction_of_qf:
+        emit_number(e, "q_cyc_fraction", st.q_cyc_fraction);
+        if (!std::isnan(st.q_f))
+          emit_number(e, "q_f", st.q_f);
+        else
+          e << Key << "q_f_from" << Value << YAML::DoubleQuoted << st.q_f_from;
+        break;
+      case CyclicAmplitude::stress_ratio:
+        emit_number(e, "stress_ratio", st.stress_ratio);
+        break;
+      }
+      emit_number(e, "liquefaction_strain", st.liquefaction_strain);
+      emit_number(e, "liquefaction_p_ratio", st.liquefaction_p_ratio);
+    }
     e << Key << "end" << Value << BeginMap;
     if (!std::isnan(st.end.duration)) emit_number(e, "duration", st.end.duration);
     if (!std::isnan(st.end.porosity)) emit_number(e, "porosity", st.end.porosity);
     if (!std::isnan(st.end.unbalanced_force_ratio))
       emit_number(e, "unbalanced_force_ratio", st.end.unbalanced_force_ratio);
     emit_number(e, "min_duration", st.end.min_duration);
+    if (st.kind == StageKind::monotonic) {
+      if (!std::isnan(st.end.axial_strain)) emit_number(e, "axial_strain", st.end.axial_strain);
+      e << Key << "past_peak" << Value << (st.end.past_peak ? "true" : "false");
+    }
+    if (st.kind == StageKind::cyclic) {
+      emit_integer(e, "cycles", st.end.cycles);
+      e << Key << "liquefaction" << Value << (st.end.liquefaction ? "true" : "false");
+    }
     e << EndMap;
     emit_integer(e, "max_steps", st.max_steps);
     e << EndMap;

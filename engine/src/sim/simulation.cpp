@@ -60,6 +60,9 @@ Simulation::Simulation(const Scene& scene, const InitialParticles& init)
     sorted.set_mass_properties(k, scene.particle.density, lz_);
   }
   particles = std::move(sorted);
+  servo.alpha = scene.servo.alpha;
+  servo.integral_gain = scene.servo.integral_gain;
+  servo.max_velocity = scene.servo.max_velocity;
 
   double r_min = particles.size() ? particles.r[0] : 0.0;
   for (double r : particles.r) r_min = std::min(r_min, r);
@@ -119,6 +122,7 @@ void Simulation::step() {
     p.x[i] += dt_ * p.vx[i];
     p.y[i] += dt_ * p.vy[i];
   }
+  apply_servo();
   for (int w = 0; w < kWallCount; ++w) walls.position[w] += dt_ * walls.velocity[w];
   time += dt_;
   ++step_count;
@@ -143,6 +147,37 @@ void Simulation::step() {
   // The contact network changes between rebuilds only within the skin: re-derive the automatic
   // step there, between two complete steps (velocity Verlet needs one dt per step).
   if (rebuilt && automatic_) dt_ = automatic_time_step();
+}
+
+double Simulation::wall_stress(int w) const {
+  const double length = kWallIsVertical[w] ? walls.height() : walls.width();
+  return walls.force[w] / (length * lz_);
+}
+
+double Simulation::mean_diameter() const {
+  double sum = 0.0;
+  for (double r : particles.r) sum += 2.0 * r;
+  return particles.size() ? sum / static_cast<double>(particles.size()) : 0.0;
+}
+
+void Simulation::apply_servo() {
+  for (int w = 0; w < kWallCount; ++w) {
+    if (!servo.active[w]) continue;
+    std::int64_t touching = 0;
+    for (double f : wall_contacts[w].normal_force) touching += f > 0.0 ? 1 : 0;
+    const double length = kWallIsVertical[w] ? walls.height() : walls.width();
+    const double gain =
+        servo.alpha * length * lz_ /
+        (params_.wall_kn * static_cast<double>(std::max<std::int64_t>(touching, 1)) * dt_);
+    const double proportional = gain * (servo.target[w] - wall_stress(w));
+    double& integral = servo.integral_velocity[w];
+    if (servo.integral_active[w])
+      integral = std::clamp(integral + servo.integral_gain * proportional, -servo.max_velocity,
+                            servo.max_velocity);
+    const double inward =
+        std::clamp(proportional + integral, -servo.max_velocity, servo.max_velocity);
+    walls.velocity[w] = kWallInwardSign[w] * inward;
+  }
 }
 
 double Simulation::characteristic_time() const {

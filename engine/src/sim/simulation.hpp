@@ -25,6 +25,20 @@ public:
   contact::ContactStore pairs;
   std::array<contact::WallContacts, kWallCount> wall_contacts;
 
+  // Stress-controlled walls (physics.md §7.2): v = G (sigma_target - sigma) inward,
+  // G = alpha A_w / (K_n^w N_c,w dt), |v| <= max_velocity. Other walls keep their velocity.
+  struct WallServo {
+    std::array<bool, kWallCount> active{};
+    std::array<double, kWallCount> target{}; // total normal stress [Pa], compression +
+    double alpha = 0.5;
+    double max_velocity = 0.05;
+    // Integral action (shear stages): removes the steady lag v/G of a wall that must keep moving
+    // (a dilating sample); gain per step as a fraction of the proportional term.
+    std::array<bool, kWallCount> integral_active{};
+    std::array<double, kWallCount> integral_velocity{};
+    double integral_gain = 0.0;
+  } servo;
+
   double time = 0.0;
   std::int64_t step_count = 0;
   std::int64_t rebuild_count = 0;
@@ -61,6 +75,10 @@ public:
   std::int64_t contact_count() const; // disk–disk pairs carrying force
   std::int64_t wall_contact_count() const;
   double thickness() const { return lz_; }
+  // Normal stress on a wall: force / (wall length x L_z) [Pa], compression +.
+  double wall_stress(int w) const;
+  double mean_diameter() const;
+  double density() const { return density_; }
 
   Snapshot snapshot(const std::string& label, const std::string& stage) const;
 
@@ -68,7 +86,10 @@ private:
   void compute_forces();
   bool neighbours_stale() const;
 
+  void apply_servo();
+
   double lz_ = 1.0;
+  double density_ = 0.0;
   double dt_ = 0.0;
   double safety_ = 0.2;
   double skin_ = 0.0;

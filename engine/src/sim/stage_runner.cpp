@@ -2,86 +2,413 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
+#include "measure/contact_stress.hpp"
+#include "measure/loops.hpp"
 #include "mhdem/errors.hpp"
+#include "protocol/ucm_generator.hpp"
 
 namespace mhdem {
 
 namespace {
 
-constexpr std::int64_t kCheckEvery = 50; // steps between end-criterion checks
+constexpr std::int64_t kCheckEvery = 50; // steps between O(N) end-criterion checks
 
-struct Recorder {
-  Simulation& sim;
-  ResultSink& sink;
-  int stage_index = 0;
+std::string fmt(double v) {
+  std::ostringstream o;
+  o.precision(6);
+  o << v;
+  return o.str();
+}
 
-  void series_row() {
-    const Walls& w = sim.walls;
-    const double lz = sim.thickness();
-    const double sxx = (w.force[kLeft] + w.force[kRight]) / (2.0 * w.height() * lz);
-    const double syy = (w.force[kBottom] + w.force[kTop]) / (2.0 * w.width() * lz);
-    const auto contacts = static_cast<double>(sim.contact_count());
-    const auto n = static_cast<double>(sim.particles.size());
-    sink.append_series({sim.time,
-                        static_cast<double>(sim.step_count),
-                        static_cast<double>(stage_index),
-                        sim.time_step(),
-                        w.position[kLeft],
-                        w.position[kRight],
-                        w.position[kBottom],
-                        w.position[kTop],
-                        w.force[kLeft],
-                        w.force[kRight],
-                        w.force[kBottom],
-                        w.force[kTop],
-                        sxx,
-                        syy,
-                        sim.kinetic_energy(),
-                        sim.elastic_energy(),
-                        contacts,
-                        static_cast<double>(sim.wall_contact_count()),
-                        2.0 * contacts / n,
-                        sim.porosity(),
-                        sim.unbalanced_force_ratio(),
-                        static_cast<double>(sim.rebuild_count)});
-  }
+// Macroscopic state from the walls (physics.md §8). No pore fluid yet: effective = total.
+struct WallState {
+  double sxx = 0, syy = 0;
+  double q() const { return syy - sxx; }
+  double p() const { return 0.5 * (sxx + syy); }
 };
 
-void check_finite(const Simulation& sim, const std::string& stage) {
-  const ParticleSet& p = sim.particles;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i]) || !std::isfinite(p.vx[i]) ||
-        !std::isfinite(p.vy[i]) || !std::isfinite(p.omega[i]))
-      throw RunError("stage '" + stage + "': disk " + std::to_string(p.id[i]) +
-                     " has a non-finite state at step " + std::to_string(sim.step_count) +
-                     " (time step too large for the stiffness?)");
+WallState wall_state(const Simulation& sim) {
+  return {0.5 * (sim.wall_stress(kLeft) + sim.wall_stress(kRight)),
+          0.5 * (sim.wall_stress(kBottom) + sim.wall_stress(kTop))};
 }
 
-bool duration_reached(const Stage& st, const Simulation& sim, double elapsed) {
-  return !std::isnan(st.end.duration) && elapsed >= st.end.duration - 0.5 * sim.time_step();
-}
+class Runner {
+public:
+  Runner(const Scene& scene, Simulation& sim, ResultSink& sink, Progress& progress)
+      : scene_(scene)
+      , sim_(sim)
+      , sink_(sink)
+      , progress_(progress) {
+    set_strain_reference();
+  }
 
-// The state-based end criterion met now, or "" if none (O(N): checked every kCheckEvery steps).
-std::string state_end_reason(const Stage& st, const Simulation& sim, double elapsed) {
-  const StageEnd& e = st.end;
-  if (elapsed < e.min_duration) return "";
-  if (!std::isnan(e.porosity) && sim.porosity() <= e.porosity) return "porosity";
-  if (!std::isnan(e.unbalanced_force_ratio) &&
-      sim.unbalanced_force_ratio() <= e.unbalanced_force_ratio)
-    return "unbalanced force ratio";
-  return "";
-}
+  void run() {
+    if (scene_.outputs.snapshot_at_start) sink_.write_snapshot(sim_.snapshot("start", ""));
+    series_row();
+    for (stage_index_ = 0; stage_index_ < static_cast<int>(scene_.stages.size()); ++stage_index_)
+      run_stage(scene_.stages[static_cast<std::size_t>(stage_index_)]);
+    sink_.set_summary("steps", static_cast<double>(sim_.step_count));
+    sink_.set_summary("time", sim_.time);
+    sink_.set_summary("final_porosity", sim_.porosity());
+  }
 
-double progress_fraction(const Stage& st, const Simulation& sim, double elapsed, double porosity0,
-                         std::int64_t steps) {
-  double f = static_cast<double>(steps) / static_cast<double>(st.max_steps);
-  if (!std::isnan(st.end.duration)) f = std::max(f, elapsed / st.end.duration);
-  if (!std::isnan(st.end.porosity) && porosity0 > st.end.porosity)
-    f = std::max(f, (porosity0 - sim.porosity()) / (porosity0 - st.end.porosity));
-  return std::clamp(f, 0.0, 1.0);
-}
+private:
+  // ---- per-stage set-up -----------------------------------------------------------------------
+  void configure(const Stage& st) {
+    sim_.servo.active = {};
+    sim_.servo.integral_active = {};
+    sim_.servo.integral_velocity = {};
+    sim_.walls.velocity = {};
+    sim_.set_local_damping(st.local_damping);
+    sim_.set_friction(std::isnan(st.friction) ? scene_.particle.friction : st.friction);
+    if (scene_.time_step.automatic) sim_.refresh_automatic_time_step();
+    simulated_rate_ = 0.0;
+    direction_ = 1.0;
+    switch (st.kind) {
+    case StageKind::move_walls:
+      sim_.walls.velocity = st.wall_velocity;
+      break;
+    case StageKind::consolidate:
+      servo_all(st.stress);
+      break;
+    case StageKind::hold:
+      if (!std::isnan(st.stress)) servo_all(st.stress);
+      break;
+    case StageKind::monotonic:
+    case StageKind::cyclic:
+      begin_shear(st);
+      break;
+    default:
+      break;
+    }
+  }
+
+  void servo_all(double stress) {
+    sim_.servo.active = {true, true, true, true};
+    sim_.servo.target = {stress, stress, stress, stress};
+  }
+
+  void begin_shear(const Stage& st) {
+    set_strain_reference();
+    const WallState ws = wall_state(sim_);
+    const double lateral = std::isnan(st.stress) ? ws.sxx : st.stress;
+    sim_.servo.active = {true, true, false, false};
+    sim_.servo.integral_active = {true, true, false, false};
+    sim_.servo.target = {lateral, lateral, 0.0, 0.0};
+    confining_ = lateral;
+    simulated_rate_ = st.strain_rate * st.time_scale;
+    p0_ = ws.p();
+    peak_q_ = -INFINITY;
+    q_f_ = NAN;
+    q_at_5_percent_ = NAN;
+    if (p0_ > 0.0) {
+      const double inertial = inertial_number();
+      if (inertial > st.inertial_error)
+        throw RunError("stage '" + st.name + "': inertial number " + fmt(inertial) +
+                       " exceeds inertial_error = " + fmt(st.inertial_error) +
+                       " (lower time_scale or strain_rate)");
+      if (inertial > st.inertial_warning)
+        std::fprintf(stderr, "mhdem: warning: stage '%s': inertial number %.3g exceeds %.3g\n",
+                     st.name.c_str(), inertial, st.inertial_warning);
+    }
+    if (st.kind == StageKind::cyclic) {
+      q_cyc_ = cyclic_amplitude(st);
+      loop_time_.clear();
+      loop_q_.clear();
+      loop_eps_.clear();
+      boundaries_.clear();
+      cycle_eps_min_ = cycle_eps_max_ = 0.0;
+    }
+    drive_axial_walls();
+  }
+
+  double cyclic_amplitude(const Stage& st) const {
+    switch (st.amplitude) {
+    case CyclicAmplitude::value:
+      return st.q_cyc;
+    case CyclicAmplitude::fraction_of_qf:
+      return st.q_cyc_fraction * st.q_f; // q_f_from is resolved into q_f before the run
+    case CyclicAmplitude::stress_ratio:
+      return 2.0 * st.stress_ratio * confining_;
+    }
+    return NAN;
+  }
+
+  double inertial_number() const {
+    const double p = wall_state(sim_).p();
+    return p > 0.0 ? simulated_rate_ * sim_.mean_diameter() * std::sqrt(sim_.density() / p) : 0.0;
+  }
+
+  void drive_axial_walls() {
+    const double v = direction_ * simulated_rate_ * 0.5 * sim_.walls.height();
+    sim_.walls.velocity[kBottom] = v;
+    sim_.walls.velocity[kTop] = -v;
+  }
+
+  // ---- per-step checks -------------------------------------------------------------------------
+  // The end reason met after this step, or "".
+  std::string after_step(const Stage& st, std::int64_t steps, double elapsed) {
+    std::string reason;
+    if (!std::isnan(st.end.duration) && elapsed >= st.end.duration - 0.5 * sim_.time_step())
+      reason = "duration";
+    if (st.kind == StageKind::monotonic) reason = monotonic_step(st, reason);
+    if (st.kind == StageKind::cyclic) reason = cyclic_step(st, reason);
+    if (steps % kCheckEvery == 0 && reason.empty()) reason = periodic_check(st, elapsed);
+    return reason;
+  }
+
+  std::string monotonic_step(const Stage& st, std::string reason) {
+    drive_axial_walls();
+    const double q = wall_state(sim_).q(), eps = axial_strain();
+    if (q > peak_q_) { // a new maximum: an earlier "peak" was not the peak
+      peak_q_ = q;
+      peak_strain_ = eps;
+      q_f_ = NAN;
+    }
+    if (std::isnan(q_at_5_percent_) && eps >= 0.05) q_at_5_percent_ = q;
+    // A peak: q has fallen 10 % below the maximum over at least 1 % more strain (so a wobble
+    // at the start of loading does not count).
+    if (std::isnan(q_f_) && peak_q_ > 0.0 && q < 0.9 * peak_q_ && eps > peak_strain_ + 0.01)
+      q_f_ = peak_q_;
+    if (reason.empty() && !std::isnan(st.end.axial_strain) && eps >= st.end.axial_strain)
+      reason = "axial strain";
+    if (reason.empty() && st.end.past_peak && !std::isnan(q_f_)) reason = "past the peak";
+    return reason;
+  }
+
+  std::string cyclic_step(const Stage& st, std::string reason) {
+    const WallState ws = wall_state(sim_);
+    const double q = ws.q(), eps = axial_strain();
+    cycle_eps_min_ = std::min(cycle_eps_min_, eps);
+    cycle_eps_max_ = std::max(cycle_eps_max_, eps);
+    if (direction_ > 0.0 && q >= q_cyc_) {
+      direction_ = -1.0; // reversal at +q_cyc: a cycle boundary
+      add_loop_sample(q, eps);
+      boundaries_.push_back(sim_.time);
+      cycle_eps_min_ = cycle_eps_max_ = eps;
+    } else if (direction_ < 0.0 && q <= -q_cyc_) {
+      direction_ = 1.0;
+      add_loop_sample(q, eps);
+    }
+    drive_axial_walls();
+    const int complete = std::max(0, static_cast<int>(boundaries_.size()) - 1);
+    if (reason.empty() && st.end.cycles > 0 && complete >= st.end.cycles) reason = "cycles";
+    if (reason.empty() && st.end.liquefaction) {
+      if (cycle_eps_max_ - cycle_eps_min_ >= st.liquefaction_strain) {
+        reason = "liquefaction (double-amplitude strain)";
+        liquefaction_cycle_ = complete + 1;
+      } else if (ws.p() <= st.liquefaction_p_ratio * p0_) {
+        reason = "liquefaction (p' ratio)";
+        liquefaction_cycle_ = complete + 1;
+      }
+    }
+    return reason;
+  }
+
+  std::string periodic_check(const Stage& st, double elapsed) {
+    check_finite(st);
+    if (elapsed < st.end.min_duration) return "";
+    if (!std::isnan(st.end.porosity) && sim_.porosity() <= st.end.porosity) return "porosity";
+    const double ufr_limit =
+        std::isnan(st.end.unbalanced_force_ratio) && st.kind == StageKind::consolidate
+            ? 1e-4
+            : st.end.unbalanced_force_ratio;
+    if (st.kind == StageKind::consolidate) {
+      for (int w = 0; w < kWallCount; ++w)
+        if (std::abs(sim_.wall_stress(w) / st.stress - 1.0) > st.stress_tolerance) return "";
+      return sim_.unbalanced_force_ratio() <= ufr_limit ? "stress reached" : "";
+    }
+    if (!std::isnan(ufr_limit) && sim_.unbalanced_force_ratio() <= ufr_limit)
+      return "unbalanced force ratio";
+    return "";
+  }
+
+  void check_finite(const Stage& st) const {
+    const ParticleSet& p = sim_.particles;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i]) || !std::isfinite(p.vx[i]) ||
+          !std::isfinite(p.vy[i]) || !std::isfinite(p.omega[i]))
+        throw RunError("stage '" + st.name + "': disk " + std::to_string(p.id[i]) +
+                       " has a non-finite state at step " + std::to_string(sim_.step_count) +
+                       " (time step too large for the stiffness?)");
+  }
+
+  double progress_fraction(const Stage& st, double elapsed, double porosity0,
+                           std::int64_t steps) const {
+    double f = static_cast<double>(steps) / static_cast<double>(st.max_steps);
+    if (!std::isnan(st.end.duration)) f = std::max(f, elapsed / st.end.duration);
+    if (!std::isnan(st.end.porosity) && porosity0 > st.end.porosity)
+      f = std::max(f, (porosity0 - sim_.porosity()) / (porosity0 - st.end.porosity));
+    if (!std::isnan(st.end.axial_strain)) f = std::max(f, axial_strain() / st.end.axial_strain);
+    if (st.kind == StageKind::cyclic && st.end.cycles > 0)
+      f = std::max(f, static_cast<double>(std::max<std::size_t>(boundaries_.size(), 1) - 1) /
+                          st.end.cycles);
+    return std::clamp(f, 0.0, 1.0);
+  }
+
+  // ---- one stage -------------------------------------------------------------------------------
+  void run_stage(const Stage& st) {
+    progress_.begin_stage(st.name, stage_index_, static_cast<int>(scene_.stages.size()));
+    if (st.kind == StageKind::generate) {
+      const protocol::UcmReport report = protocol::generate_ucm(scene_, st, sim_);
+      set_strain_reference();
+      sink_.set_summary("ucm_void_ratio", report.void_ratio);
+      for (std::size_t k = 0; k < report.layer_void_ratio.size(); ++k)
+        sink_.set_summary("ucm_layer_" + std::to_string(k + 1) + "_void_ratio",
+                          report.layer_void_ratio[k]);
+      finish_stage(st, report.steps, "specimen generated, e_p = " + fmt(report.void_ratio));
+      return;
+    }
+    configure(st);
+    const double t0 = sim_.time, porosity0 = sim_.porosity();
+    std::string reason;
+    std::int64_t steps = 0;
+    const Outputs& out = scene_.outputs;
+    while (reason.empty()) {
+      if (steps >= st.max_steps) {
+        std::ostringstream msg;
+        msg << "stage '" << st.name << "' reached max_steps = " << st.max_steps
+            << " without meeting its end criterion (time " << sim_.time - t0 << " s, porosity "
+            << sim_.porosity() << ", q " << wall_state(sim_).q() << " Pa, p' "
+            << wall_state(sim_).p() << " Pa, unbalanced force ratio "
+            << sim_.unbalanced_force_ratio() << ")";
+        throw RunError(msg.str());
+      }
+      sim_.step();
+      ++steps;
+      reason = after_step(st, steps, sim_.time - t0);
+      if (sim_.step_count % out.series_every == 0) series_row();
+      if (out.snapshot_every > 0 && sim_.step_count % out.snapshot_every == 0)
+        sink_.write_snapshot(sim_.snapshot("periodic", st.name));
+      if (steps % kCheckEvery == 0)
+        progress_.update(steps, sim_.time, progress_fraction(st, sim_.time - t0, porosity0, steps));
+    }
+    finish_stage(st, steps, reason);
+  }
+
+  void finish_stage(const Stage& st, std::int64_t steps, const std::string& reason) {
+    sim_.walls.velocity = {};
+    sim_.servo.active = {};
+    if (sim_.step_count % scene_.outputs.series_every != 0 || st.kind == StageKind::generate)
+      series_row();
+    if (scene_.outputs.snapshot_at_stage_end) sink_.write_snapshot(sim_.snapshot("end", st.name));
+    const std::string prefix = "stage_" + std::to_string(stage_index_) + "_";
+    sink_.set_summary(prefix + "steps", static_cast<double>(steps));
+    if (st.kind == StageKind::monotonic) write_peak();
+    if (st.kind == StageKind::cyclic) write_cycles(st);
+    progress_.end_stage(reason);
+  }
+
+  void write_peak() {
+    // q_f: the peak where q later fell 10 % below it; otherwise q at 5 % strain; otherwise the
+    // largest q reached (physics.md §7.1).
+    double q_f = q_f_, strain = peak_strain_;
+    if (std::isnan(q_f)) {
+      q_f = std::isnan(q_at_5_percent_) ? peak_q_ : q_at_5_percent_;
+      strain = std::isnan(q_at_5_percent_) ? peak_strain_ : 0.05;
+    }
+    sink_.set_summary("q_f", q_f);
+    sink_.set_summary("q_f_strain", strain);
+  }
+
+  void write_cycles(const Stage& st) {
+    add_loop_sample(wall_state(sim_).q(), axial_strain());
+    const measure::CycleTable t =
+        measure::analyse_cycles(loop_time_, loop_q_, loop_eps_, boundaries_);
+    const std::string name = cyclic_tables_++ == 0 ? "cycles" : "cycles_" + st.name;
+    sink_.write_table(name, {
+                                {"cycle", "1", "cycle number", t.cycle},
+                                {"q_max", "Pa", "largest deviator stress in the cycle", t.q_max},
+                                {"q_min", "Pa", "smallest deviator stress", t.q_min},
+                                {"eps_max", "1", "largest axial strain", t.eps_max},
+                                {"eps_min", "1", "smallest axial strain", t.eps_min},
+                                {"E_d", "Pa", "(q_max - q_min)/(eps_max - eps_min)", t.modulus},
+                                {"A_L", "Pa", "loop area (shoelace)", t.area},
+                                {"lambda_d", "1", "A_L / (4 pi A_T)", t.damping_ratio},
+                                {"start_time", "s", "cycle start (+q_cyc reversal)", t.start_time},
+                                {"end_time", "s", "cycle end", t.end_time},
+                            });
+    sink_.set_summary("q_cyc", q_cyc_);
+    sink_.set_summary("cycles", static_cast<double>(t.cycle.size()));
+    sink_.set_summary("liquefaction_cycle", liquefaction_cycle_ > 0 ? liquefaction_cycle_ : NAN);
+  }
+
+  // ---- recording -------------------------------------------------------------------------------
+  void set_strain_reference() {
+    h0_ = sim_.walls.height();
+    w0_ = sim_.walls.width();
+  }
+  double axial_strain() const { return (h0_ - sim_.walls.height()) / h0_; }
+  double lateral_strain() const { return (w0_ - sim_.walls.width()) / w0_; }
+
+  void add_loop_sample(double q, double eps) {
+    loop_time_.push_back(sim_.time);
+    loop_q_.push_back(q);
+    loop_eps_.push_back(eps);
+  }
+
+  void series_row() {
+    const Walls& w = sim_.walls;
+    const WallState ws = wall_state(sim_);
+    const measure::StressTensor cs = measure::contact_stress(sim_);
+    const auto contacts = static_cast<double>(sim_.contact_count());
+    const auto n = static_cast<double>(sim_.particles.size());
+    const double porosity = sim_.porosity();
+    const bool shearing = simulated_rate_ > 0.0;
+    if (shearing && stage_index_ < static_cast<int>(scene_.stages.size()) &&
+        scene_.stages[static_cast<std::size_t>(stage_index_)].kind == StageKind::cyclic)
+      add_loop_sample(ws.q(), axial_strain());
+    sink_.append_series({sim_.time,
+                         static_cast<double>(sim_.step_count),
+                         static_cast<double>(stage_index_),
+                         sim_.time_step(),
+                         w.position[kLeft],
+                         w.position[kRight],
+                         w.position[kBottom],
+                         w.position[kTop],
+                         w.force[kLeft],
+                         w.force[kRight],
+                         w.force[kBottom],
+                         w.force[kTop],
+                         ws.sxx,
+                         ws.syy,
+                         ws.sxx, // effective = total until the pore fluid lands
+                         ws.syy,
+                         ws.q(),
+                         ws.p(),
+                         axial_strain(),
+                         lateral_strain(),
+                         axial_strain() + lateral_strain(),
+                         porosity / (1.0 - porosity),
+                         cs.xx,
+                         cs.yy,
+                         cs.xy,
+                         sim_.kinetic_energy(),
+                         sim_.elastic_energy(),
+                         contacts,
+                         static_cast<double>(sim_.wall_contact_count()),
+                         2.0 * contacts / n,
+                         porosity,
+                         sim_.unbalanced_force_ratio(),
+                         shearing ? inertial_number() : 0.0,
+                         static_cast<double>(sim_.rebuild_count)});
+  }
+
+  const Scene& scene_;
+  Simulation& sim_;
+  ResultSink& sink_;
+  Progress& progress_;
+  int stage_index_ = 0;
+  double h0_ = 1.0, w0_ = 1.0;
+  double simulated_rate_ = 0.0, direction_ = 1.0, confining_ = 0.0, p0_ = 0.0;
+  double peak_q_ = 0.0, peak_strain_ = 0.0, q_f_ = NAN, q_at_5_percent_ = NAN;
+  double q_cyc_ = 0.0, cycle_eps_min_ = 0.0, cycle_eps_max_ = 0.0;
+  int liquefaction_cycle_ = 0, cyclic_tables_ = 0;
+  std::vector<double> loop_time_, loop_q_, loop_eps_, boundaries_;
+};
 
 } // namespace
 
@@ -99,8 +426,19 @@ std::vector<SeriesChannel> series_channels() {
       {"force_right", "N", "normal force of the disks on the right wall"},
       {"force_bottom", "N", "normal force of the disks on the bottom wall"},
       {"force_top", "N", "normal force of the disks on the top wall"},
-      {"stress_xx", "Pa", "(F_left + F_right) / (2 H L_z), compression +"},
-      {"stress_yy", "Pa", "(F_bottom + F_top) / (2 W L_z), compression +"},
+      {"stress_xx", "Pa", "total lateral stress (F_left + F_right) / (2 H L_z), compression +"},
+      {"stress_yy", "Pa", "total axial stress (F_bottom + F_top) / (2 W L_z), compression +"},
+      {"effective_stress_xx", "Pa", "stress_xx - pore pressure (no pore fluid yet: = stress_xx)"},
+      {"effective_stress_yy", "Pa", "stress_yy - pore pressure"},
+      {"q", "Pa", "deviator stress sigma_yy - sigma_xx (extension negative)"},
+      {"p_eff", "Pa", "mean effective stress (sigma'_xx + sigma'_yy)/2"},
+      {"axial_strain", "1", "(H0 - H)/H0, H0 at the start of the run or of the last shear stage"},
+      {"lateral_strain", "1", "(W0 - W)/W0"},
+      {"volumetric_strain", "1", "axial + lateral strain (compression +)"},
+      {"void_ratio", "1", "planar void ratio e_p = porosity / (1 - porosity)"},
+      {"contact_stress_xx", "Pa", "Love-Weber average stress over the disks, xx"},
+      {"contact_stress_yy", "Pa", "Love-Weber average stress, yy"},
+      {"contact_stress_xy", "Pa", "Love-Weber average stress, xy (symmetric part)"},
       {"kinetic_energy", "J", "translational + rotational kinetic energy"},
       {"elastic_energy", "J", "recoverable energy in contact and wall springs"},
       {"contacts", "1", "disk-disk contacts carrying force"},
@@ -108,58 +446,13 @@ std::vector<SeriesChannel> series_channels() {
       {"coordination", "1", "2 x contacts / disks"},
       {"porosity", "1", "1 - solid area / wall box area"},
       {"unbalanced_force_ratio", "1", "mean |net force| / mean |contact force|"},
+      {"inertial_number", "1", "simulated strain rate x mean d x sqrt(rho_s / p') (shear stages)"},
       {"neighbour_rebuilds", "1", "neighbour-list rebuilds so far"},
   };
 }
 
 void run_stages(const Scene& scene, Simulation& sim, ResultSink& sink, Progress& progress) {
-  Recorder rec{sim, sink};
-  const Outputs& out = scene.outputs;
-  if (out.snapshot_at_start) sink.write_snapshot(sim.snapshot("start", ""));
-  rec.series_row();
-  const int count = static_cast<int>(scene.stages.size());
-  for (int s = 0; s < count; ++s) {
-    const Stage& st = scene.stages[static_cast<std::size_t>(s)];
-    rec.stage_index = s;
-    sim.walls.velocity =
-        st.kind == StageKind::move_walls ? st.wall_velocity : std::array<double, kWallCount>{};
-    sim.set_local_damping(st.local_damping);
-    sim.set_friction(std::isnan(st.friction) ? scene.particle.friction : st.friction);
-    if (scene.time_step.automatic) sim.refresh_automatic_time_step();
-    progress.begin_stage(st.name, s, count);
-    const double t0 = sim.time, porosity0 = sim.porosity();
-    std::string reason;
-    std::int64_t steps = 0;
-    while (reason.empty()) {
-      if (steps >= st.max_steps) {
-        std::ostringstream msg;
-        msg << "stage '" << st.name << "' reached max_steps = " << st.max_steps
-            << " without meeting its end criterion (time " << sim.time - t0 << " s, porosity "
-            << sim.porosity() << ", unbalanced force ratio " << sim.unbalanced_force_ratio() << ")";
-        throw RunError(msg.str());
-      }
-      sim.step();
-      ++steps;
-      if (sim.step_count % out.series_every == 0) rec.series_row();
-      if (out.snapshot_every > 0 && sim.step_count % out.snapshot_every == 0)
-        sink.write_snapshot(sim.snapshot("periodic", st.name));
-      if (duration_reached(st, sim, sim.time - t0)) reason = "duration";
-      if (steps % kCheckEvery == 0) {
-        check_finite(sim, st.name);
-        if (reason.empty()) reason = state_end_reason(st, sim, sim.time - t0);
-        progress.update(steps, sim.time,
-                        progress_fraction(st, sim, sim.time - t0, porosity0, steps));
-      }
-    }
-    sim.walls.velocity = {};
-    if (sim.step_count % out.series_every != 0) rec.series_row();
-    if (out.snapshot_at_stage_end) sink.write_snapshot(sim.snapshot("end", st.name));
-    sink.set_summary("stage_" + std::to_string(s) + "_steps", static_cast<double>(steps));
-    progress.end_stage(reason);
-  }
-  sink.set_summary("steps", static_cast<double>(sim.step_count));
-  sink.set_summary("time", sim.time);
-  sink.set_summary("final_porosity", sim.porosity());
+  Runner(scene, sim, sink, progress).run();
 }
 
 } // namespace mhdem

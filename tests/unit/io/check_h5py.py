@@ -111,7 +111,20 @@ SNAPSHOTS = [
     },
 ]
 
-SUMMARY = {"porosity": 0.21, "steps": 1500.0}
+SUMMARY = {"porosity": 0.21, "steps": 1500.0, "q_f": 60000.5, "q_f_strain": 0.0125}
+
+CYCLES = [  # name, unit, description, values (in the order of /cycles@columns)
+    ("cycle", "1", "cycle number", [1.0, 2.0, 3.0]),
+    ("q_max", "Pa", "largest deviator stress in the cycle", [50000.0, 50125.5, 49980.25]),
+    ("q_min", "Pa", "smallest deviator stress", [-50000.0, -49900.75, -50010.5]),
+    ("eps_max", "1", "largest axial strain", [1.25e-4, 1.5e-4, 1.875e-4]),
+    ("eps_min", "1", "smallest axial strain", [-1e-4, -0.75e-4, -0.5e-4]),
+    ("E_d", "Pa", "(q_max - q_min)/(eps_max - eps_min)", [4.4e8, 4.45e8, 4.2e8]),
+    ("A_L", "Pa", "loop area (shoelace)", [1.5, 1.625, 1.75]),
+    ("lambda_d", "1", "A_L / (4 pi A_T)", [0.053, 0.055, 0.061]),
+    ("start_time", "s", "cycle start (+q_cyc reversal)", [0.5, 0.75, 1.0]),
+    ("end_time", "s", "cycle end", [0.75, 1.0, 1.25]),
+]
 
 
 def check_item_group(where, group, expected, units):
@@ -184,6 +197,26 @@ def main(path):
                 equal(f"{wpath}@unit", text(ds.attrs.get("unit")), unit)
                 equal(f"{wpath}@order", text(ds.attrs.get("order")), "left,right,bottom,top")
                 same_array(wpath, ds[()], expected["walls"][name], "float64")
+
+        equal("root members", sorted(f.keys()),
+              ["config", "cycles", "provenance", "series", "snapshots", "summary"])
+        cycles = f["cycles"]
+        names = [c[0] for c in CYCLES]
+        equal("/cycles@columns", text(cycles.attrs.get("columns")), ",".join(names))
+        rows = cycles.attrs.get("rows")
+        check(rows is not None and np.asarray(rows).dtype == np.dtype("int64"),
+              f"/cycles@rows: expected an int64, got {rows!r}")
+        equal("/cycles@rows", None if rows is None else int(rows), 3)
+        equal("/cycles members (creation order)", list(cycles.keys()), names)
+        for name, unit, description, values in CYCLES:
+            where = f"/cycles/{name}"
+            if not check(name in cycles, f"{where}: expected a dataset, got none"):
+                continue
+            ds = cycles[name]
+            equal(f"{where}@unit", text(ds.attrs.get("unit")), unit)
+            equal(f"{where}@description", text(ds.attrs.get("description")), description)
+            check_compressed(where, ds, len(values))
+            same_array(where, ds[()], values, "float64")
 
         summary = f["summary"]
         equal("/summary keys (creation order)", list(summary.attrs.keys()), list(SUMMARY))

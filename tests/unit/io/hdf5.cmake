@@ -21,3 +21,7 @@ set_tests_properties(hdf5_read_by_h5py PROPERTIES FIXTURES_REQUIRED h5fixture)
 add_test(NAME cli_info_fixture COMMAND $<TARGET_FILE:mhdem> info ${MHDEM_H5_FIXTURE})
 set_tests_properties(cli_info_fixture PROPERTIES FIXTURES_REQUIRED h5fixture
   PASS_REGULAR_EXPRESSION "wall_force_top +\\[N\\] +1500 rows.*\n +1 +label end:compress +stage compress +time 1\\.5 s +step 1500 +3 particles +2 contacts")
+# The fixture's /cycles table and /summary keys in `mhdem info`.
+add_test(NAME cli_info_fixture_tables COMMAND $<TARGET_FILE:mhdem> info ${MHDEM_H5_FIXTURE})
+set_tests_properties(cli_info_fixture_tables PROPERTIES FIXTURES_REQUIRED h5fixture
+  PASS_REGULAR_EXPRESSION "tables: 1\n  cycles: 3 rows, 10 columns\n    cycle +\\[1\\] +cycle number\n.*    end_time +\\[s\\] +cycle end\n.*summary: 4 values.*  q_f +60000\\.5\n  q_f_strain +0\\.0125")

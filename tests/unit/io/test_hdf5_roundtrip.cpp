@@ -1,5 +1,5 @@
-// HDF5 results: Hdf5Writer -> reader round trip (bitwise), atomic .partial/rename behaviour, error
-// reporting of writer and reader, describe_result.
+// HDF5 results: Hdf5Writer -> reader round trip (bitwise), tables and summary values, atomic
+// .partial/rename behaviour, error reporting of writer and reader, describe_result.
 
 #include <H5Cpp.h>
 #include <fcntl.h>
@@ -234,6 +234,29 @@ template <class F> std::string run_error_message(F&& f) {
   return "no exception";
 }
 
+// The /cycles table of a cyclic stage (docs/output-schema.md), `rows` rows of awkward doubles.
+std::vector<TableColumn> cycles_table(std::size_t rows) {
+  const std::vector<std::pair<const char*, const char*>> names = {
+      {"cycle", "1"}, {"q_max", "Pa"}, {"q_min", "Pa"},   {"eps_max", "1"},    {"eps_min", "1"},
+      {"E_d", "Pa"},  {"A_L", "Pa"},   {"lambda_d", "1"}, {"start_time", "s"}, {"end_time", "s"}};
+  std::vector<TableColumn> columns;
+  std::uint64_t seed = 50;
+  for (const auto& [name, unit] : names)
+    columns.push_back(
+        {name, unit, std::string("the ") + name + " of each cycle", values(rows, ++seed)});
+  return columns;
+}
+
+void expect_same(const std::vector<TableColumn>& a, const std::vector<TableColumn>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].name, b[k].name) << k;
+    EXPECT_EQ(a[k].unit, b[k].unit) << k;
+    EXPECT_EQ(a[k].description, b[k].description) << k;
+    EXPECT_EQ(bits(a[k].values), bits(b[k].values)) << a[k].name;
+  }
+}
+
 #define EXPECT_ONE_LINE_NAMING(message, path)                                                      \
   do {                                                                                             \
     const std::string m_ = (message);                                                              \
@@ -334,6 +357,93 @@ TEST_F(Hdf5Io, RoundTripIsBitwiseExact) {
   EXPECT_EQ(maxdims, H5S_UNLIMITED);
 }
 
+TEST_F(Hdf5Io, TableRoundTripIsBitwiseExact) {
+  const std::string path = file("run.h5");
+  const std::vector<TableColumn> cycles = cycles_table(70000); // > one 65536-value chunk
+  const std::vector<TableColumn> other = {{"b", "m", "", {1.0, 2.0}}, {"a", "N", "x", {3.0, 4.0}}};
+  {
+    io::Hdf5Writer w(path);
+    w.begin(kConfig, provenance(), kChannels);
+    w.write_snapshot(make_snapshot(2, 1, 1, "start", ""));
+    w.write_table("cycles", cycles);
+    w.write_table("other", other);
+    w.finish();
+  }
+  expect_same(io::read_table(path, "cycles"), cycles);
+  expect_same(io::read_table(path, "other"), other); // stored order, not alphabetical
+  EXPECT_EQ(io::table_names(path), (std::vector<std::string>{"cycles", "other"}));
+  EXPECT_EQ(io::snapshot_count(path), 1);
+
+  const H5::H5File f(path, H5F_ACC_RDONLY);
+  const H5::Group g = f.openGroup("cycles");
+  EXPECT_EQ(string_attribute(g, "columns"),
+            "cycle,q_max,q_min,eps_max,eps_min,E_d,A_L,lambda_d,start_time,end_time");
+  std::int64_t rows = 0;
+  const H5::Attribute rows_attr = g.openAttribute("rows");
+  EXPECT_EQ(rows_attr.getTypeClass(), H5T_INTEGER);
+  rows_attr.read(H5::PredType::NATIVE_INT64, &rows);
+  EXPECT_EQ(rows, 70000);
+  const H5::DataSet q_max = f.openDataSet("cycles/q_max");
+  EXPECT_EQ(string_attribute(q_max, "unit"), "Pa");
+  EXPECT_EQ(string_attribute(q_max, "description"), "the q_max of each cycle");
+  EXPECT_EQ(q_max.getDataType(), H5::PredType::IEEE_F64LE);
+  const H5::DSetCreatPropList dcpl = q_max.getCreatePlist();
+  ASSERT_EQ(dcpl.getLayout(), H5D_CHUNKED);
+  hsize_t chunk = 0;
+  dcpl.getChunk(1, &chunk);
+  EXPECT_EQ(chunk, 65536u);
+  EXPECT_EQ(dcpl.getNfilters(), 2);
+  // Columns in creation order (h5py iterates them in the table's order).
+  ASSERT_EQ(g.getNumObjs(), 10u);
+  for (hsize_t k = 0; k < 10; ++k) {
+    char name[32] = {};
+    H5Lget_name_by_idx(g.getId(), ".", H5_INDEX_CRT_ORDER, H5_ITER_INC, k, name, sizeof name,
+                       H5P_DEFAULT);
+    EXPECT_EQ(name, cycles[k].name) << k;
+  }
+}
+
+TEST_F(Hdf5Io, EmptyTableIsWrittenAsZeroLengthDatasets) {
+  const std::string path = file("run.h5");
+  const std::vector<TableColumn> cycles = cycles_table(0);
+  {
+    io::Hdf5Writer w(path);
+    w.begin(kConfig, provenance(), kChannels);
+    w.write_table("cycles", cycles);
+    w.finish();
+  }
+  const std::vector<TableColumn> back = io::read_table(path, "cycles");
+  expect_same(back, cycles);
+  ASSERT_EQ(back.size(), 10u);
+  const H5::H5File f(path, H5F_ACC_RDONLY);
+  const H5::DataSet ds = f.openDataSet("cycles/cycle");
+  EXPECT_EQ(ds.getSpace().getSimpleExtentNpoints(), 0);
+  EXPECT_EQ(string_attribute(ds, "unit"), "1");
+  std::int64_t rows = -1;
+  f.openGroup("cycles").openAttribute("rows").read(H5::PredType::NATIVE_INT64, &rows);
+  EXPECT_EQ(rows, 0);
+}
+
+TEST_F(Hdf5Io, SummaryValuesAreReadBack) {
+  const std::string path = file("run.h5");
+  {
+    io::Hdf5Writer w(path);
+    w.begin(kConfig, provenance(), kChannels);
+    w.set_summary("q_f", 123456.789);
+    w.set_summary("q_f_strain", std::numeric_limits<double>::denorm_min());
+    w.set_summary("q_f", -0.0); // overwritten
+    w.finish();
+  }
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(io::read_summary(path, "q_f")),
+            std::bit_cast<std::uint64_t>(-0.0));
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(io::read_summary(path, "q_f_strain")),
+            std::bit_cast<std::uint64_t>(std::numeric_limits<double>::denorm_min()));
+  EXPECT_TRUE(io::has_summary(path, "q_f"));
+  EXPECT_TRUE(io::has_summary(path, "q_f_strain"));
+  EXPECT_FALSE(io::has_summary(path, "steps"));
+  EXPECT_FALSE(io::has_summary(path, ""));
+}
+
 TEST_F(Hdf5Io, SeriesRowsAreWrittenInBlocksOf512) {
   const std::string path = file("run.h5");
   const std::string partial = path + ".partial";
@@ -385,6 +495,8 @@ TEST_F(Hdf5Io, DescribeResultSummarisesTheFile) {
     w.write_snapshot(make_snapshot(5, 3, 1, "start", ""));
     w.write_snapshot(make_snapshot(7, 4, 2, "end:compress", "compress"));
     w.set_summary("porosity", 0.1875);
+    w.write_table("cycles", {{"cycle", "1", "cycle number", {1.0, 2.0, 3.0}},
+                             {"q_max", "Pa", "peak deviator stress", {5.0, 6.0, 7.0}}});
     w.finish();
   }
   const std::string text = io::describe_result(path);
@@ -398,11 +510,20 @@ TEST_F(Hdf5Io, DescribeResultSummarisesTheFile) {
         "  force_top  [N]  10 rows  first -0    last -9    top wall force\n", "snapshots: 2",
         "0  label start         stage -         time 0.125 s  step 1007  5 particles  3 contacts",
         "1  label end:compress  stage compress  time 0.25 s   step 2007  7 particles  4 contacts",
+        "tables: 1\n  cycles: 3 rows, 2 columns\n    cycle  [1]   cycle number\n"
+        "    q_max  [Pa]  peak deviator stress\n",
         "summary: 1 value", "  porosity  0.1875"})
     EXPECT_NE(text.find(expected), std::string::npos) << "missing: " << expected << "\n" << text;
   // Series in the order given to begin(), not alphabetical.
   EXPECT_LT(text.find("time "), text.find("porosity "));
   EXPECT_LT(text.find("porosity "), text.find("force_top "));
+}
+
+TEST_F(Hdf5Io, DescribeResultOfAFileWithoutTables) {
+  const std::string path = file("run.h5");
+  write_small(path);
+  const std::string text = io::describe_result(path);
+  EXPECT_NE(text.find("\ntables: 0\n\nsummary: 0 values"), std::string::npos) << text;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -523,6 +644,23 @@ TEST_F(Hdf5Io, DiskFullWritingBufferedRowsAtFinishIsARunError) {
   EXPECT_FALSE(fs::exists(path));
 }
 
+TEST_F(Hdf5Io, DiskFullWritingATableIsARunErrorAndLeavesNoResult) {
+  const std::string path = file("run.h5");
+  std::string m;
+  {
+    io::Hdf5Writer w(path);
+    w.begin(kConfig, provenance(), kChannels);
+    const DiskFull full(path + ".partial");
+    m = run_error_message([&] { w.write_table("cycles", cycles_table(100000)); });
+    EXPECT_THROW(w.write_table("more", cycles_table(1)), RunError);
+    EXPECT_THROW(w.finish(), RunError);
+  }
+  EXPECT_ONE_LINE_NAMING(m, path);
+  EXPECT_NE(m.find("/cycles/"), std::string::npos) << m;
+  EXPECT_NE(m.find("No space left on device"), std::string::npos) << m;
+  EXPECT_FALSE(fs::exists(path));
+}
+
 TEST_F(Hdf5Io, DiskFullWhenTheWriterIsDestroyedIsSilent) {
   const std::string path = file("run.h5");
   for (const int rows : {0, 100}) {
@@ -580,6 +718,50 @@ TEST_F(Hdf5Io, CallsOutOfOrderAreRunErrors) {
   w.finish();
   EXPECT_THROW(w.finish(), RunError);
   EXPECT_THROW(w.set_summary("x", 1.0), RunError);
+  EXPECT_THROW(w.write_table("cycles", cycles_table(1)), RunError);
+  io::Hdf5Writer before(file("before.h5"));
+  EXPECT_THROW(before.write_table("cycles", cycles_table(1)), RunError);
+}
+
+TEST_F(Hdf5Io, BadTablesAreRunErrorsAndWriteNothing) {
+  const std::string path = file("run.h5");
+  io::Hdf5Writer w(path);
+  w.begin(kConfig, provenance(), kChannels);
+  const auto error = [&](const std::string& name, const std::vector<TableColumn>& columns) {
+    const std::string m = run_error_message([&] { w.write_table(name, columns); });
+    EXPECT_ONE_LINE_NAMING(m, path);
+    return m;
+  };
+
+  std::vector<TableColumn> uneven = cycles_table(4);
+  uneven[2].values.pop_back();
+  EXPECT_EQ(error("cycles", uneven),
+            path + ": /cycles/q_min: expected 4 values (as /cycles/cycle), got 3");
+  EXPECT_EQ(error("", cycles_table(1)),
+            path + ": table name: expected a non-empty name without '/', got \"\"");
+  EXPECT_NE(error("a/b", cycles_table(1)).find("without '/'"), std::string::npos);
+  for (const char* reserved : {"config", "provenance", "series", "snapshots", "summary"})
+    EXPECT_EQ(error(reserved, cycles_table(1)),
+              path +
+                  ": table name: expected a name other than config, provenance, series, "
+                  "snapshots, summary (reserved), got \"" +
+                  reserved + "\"");
+  EXPECT_EQ(error("cycles", {}), path + ": /cycles: expected at least one column, got none");
+  EXPECT_NE(error("cycles", {{"a,b", "1", "", {}}}).find("without '/' or ','"), std::string::npos);
+  EXPECT_NE(error("cycles", {{"", "1", "", {}}}).find("column 0"), std::string::npos);
+  EXPECT_NE(error("cycles", {{"a", "1", "", {}}, {"a", "1", "", {}}})
+                .find("/cycles column 1: expected unique column names, got \"a\" twice"),
+            std::string::npos);
+
+  // None of these wrote anything; the writer carries on.
+  const std::vector<TableColumn> good = cycles_table(4);
+  w.write_table("cycles", good);
+  EXPECT_EQ(error("cycles", good),
+            path + ": /cycles: expected each table to be written once, got a second write_table()");
+  w.write_snapshot(make_snapshot(2, 1, 1, "start", ""));
+  w.finish();
+  expect_same(io::read_table(path, "cycles"), good);
+  EXPECT_EQ(io::table_names(path), std::vector<std::string>{"cycles"});
 }
 
 TEST_F(Hdf5Io, BadChannelNamesAreRunErrors) {
@@ -648,6 +830,94 @@ TEST_F(Hdf5Io, MissingSeriesIsAConfigErrorListingTheSeries) {
   EXPECT_EQ(config_error_message([&] { io::read_series(path, "pressure"); }),
             path + ": /series/pressure: expected an existing series (time, porosity, force_top), "
                    "got \"pressure\"");
+}
+
+TEST_F(Hdf5Io, MissingTableIsAConfigError) {
+  const std::string path = file("run.h5");
+  write_small(path);
+  EXPECT_EQ(config_error_message([&] { io::read_table(path, "cycles"); }),
+            path + ": /cycles: expected a table cycles (a run with a cyclic stage writes it), got "
+                   "none");
+  EXPECT_EQ(config_error_message([&] { io::read_table(path, "loops"); }),
+            path + ": /loops: expected a table loops (the file has none), got none");
+  EXPECT_EQ(config_error_message([&] { io::read_table(path, "series"); }),
+            path + ": /series: expected a table, got the schema's /series (not a table)");
+  EXPECT_ONE_LINE_NAMING(config_error_message([&] { io::read_table(path, ""); }), path);
+  EXPECT_ONE_LINE_NAMING(config_error_message([&] { io::read_table(path, "a/b"); }), path);
+  EXPECT_TRUE(io::table_names(path).empty());
+
+  const std::string with = file("with.h5");
+  {
+    io::Hdf5Writer w(with);
+    w.begin(kConfig, provenance(), kChannels);
+    w.write_table("cycles", cycles_table(2));
+    w.write_table("alpha", {{"x", "1", "", {}}});
+    w.finish();
+  }
+  EXPECT_EQ(config_error_message([&] { io::read_table(with, "loops"); }),
+            with + ": /loops: expected a table loops (the file has alpha, cycles), got none");
+
+  const std::string missing = file("missing.h5");
+  EXPECT_EQ(config_error_message([&] { io::read_table(missing, "cycles"); }),
+            missing + ": expected an existing mhdem result file, got no such file");
+}
+
+TEST_F(Hdf5Io, DamagedTableIsAConfigError) {
+  const std::string path = file("run.h5");
+  {
+    io::Hdf5Writer w(path);
+    w.begin(kConfig, provenance(), kChannels);
+    w.write_table("cycles", cycles_table(3));
+    w.write_table("short", {{"a", "1", "", {1.0, 2.0}}});
+    w.finish();
+  }
+  {
+    // An h5py user edits the file: @rows no longer matches, a column dataset disappears.
+    H5::H5File f(path, H5F_ACC_RDWR);
+    const std::int64_t rows = 5;
+    f.openGroup("short").openAttribute("rows").write(H5::PredType::NATIVE_INT64, &rows);
+    f.unlink("cycles/q_min");
+  }
+  EXPECT_EQ(config_error_message([&] { io::read_table(path, "short"); }),
+            path + ": /short/a: expected 5 values (as /short@rows), got 2");
+  EXPECT_EQ(config_error_message([&] { io::read_table(path, "cycles"); }),
+            path + ": /cycles/q_min: expected a dataset, got none");
+}
+
+TEST_F(Hdf5Io, MissingSummaryValueIsAConfigError) {
+  const std::string path = file("run.h5");
+  write_small(path);
+  EXPECT_EQ(config_error_message([&] { io::read_summary(path, "q_f"); }),
+            path + ": /summary@q_f: expected a summary value q_f (a run with a monotonic stage "
+                   "writes it), got none");
+  EXPECT_EQ(config_error_message([&] { io::read_summary(path, "q_f_strain"); }),
+            path + ": /summary@q_f_strain: expected a summary value q_f_strain (a run with a "
+                   "monotonic stage writes it), got none");
+  EXPECT_EQ(config_error_message([&] { io::read_summary(path, "steps"); }),
+            path +
+                ": /summary@steps: expected a summary value steps (the file has none), got none");
+  EXPECT_ONE_LINE_NAMING(config_error_message([&] { io::read_summary(path, ""); }), path);
+
+  const std::string with = file("with.h5");
+  {
+    io::Hdf5Writer w(with);
+    w.begin(kConfig, provenance(), kChannels);
+    w.set_summary("steps", 10.0);
+    w.set_summary("porosity", 0.2);
+    w.finish();
+  }
+  EXPECT_EQ(config_error_message([&] { io::read_summary(with, "time"); }),
+            with + ": /summary@time: expected a summary value time (the file has steps, "
+                   "porosity), got none");
+
+  const std::string missing = file("missing.h5");
+  for (const auto& m : {config_error_message([&] { io::read_summary(missing, "q_f"); }),
+                        config_error_message([&] { io::has_summary(missing, "q_f"); })})
+    EXPECT_EQ(m, missing + ": expected an existing mhdem result file, got no such file");
+  const std::string text = file("notes.h5");
+  { std::ofstream(text) << "q_f = 3\n"; }
+  EXPECT_NE(config_error_message([&] { io::has_summary(text, "q_f"); }).find("not HDF5"),
+            std::string::npos);
 }
 
 } // namespace

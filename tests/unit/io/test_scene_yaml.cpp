@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -41,6 +42,24 @@ const std::string kTestDir = MHDEM_IO_TEST_DIR;
 const std::string kGoodScene = kTestDir + "/good_scene.yaml";
 const std::string kMinimalScene = kTestDir + "/data_yaml/minimal_scene.yaml";
 const std::string kCsvScene = kTestDir + "/data_yaml/csv_scene.yaml";
+const std::string kStagesScene = kTestDir + "/data_yaml/stages_scene.yaml";
+
+// stages_scene.yaml copied into `dir`, next to the monotonic.h5 its q_f_from names.
+std::string stages_scene_in(const fs::path& dir) {
+  write_file(dir / "monotonic.h5", "only its existence is checked by the loader");
+  std::ifstream in(kStagesScene, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return write_file(dir / "stages_scene.yaml", text.str());
+}
+
+// A scene of one generate stage with the given ucm block and particles (no walls).
+std::string ucm_scene_in(const fs::path& dir, const std::string& particles,
+                         const std::string& ucm) {
+  return write_file(dir / "ucm.yaml", "name: ucm\nparticles: " + particles +
+                                          "\nstages:\n  - {name: gen, kind: generate, ucm: " + ucm +
+                                          "}\n");
+}
 
 std::uint64_t bits(double v) {
   return std::bit_cast<std::uint64_t>(v);
@@ -81,6 +100,9 @@ void expect_same_scene(const Scene& a, const Scene& b) {
   MHDEM_EXPECT_SAME_DOUBLE(time_step.safety);
   MHDEM_EXPECT_SAME_DOUBLE(time_step.fixed);
   MHDEM_EXPECT_SAME_DOUBLE(neighbour.skin);
+  MHDEM_EXPECT_SAME_DOUBLE(servo.alpha);
+  MHDEM_EXPECT_SAME_DOUBLE(servo.integral_gain);
+  MHDEM_EXPECT_SAME_DOUBLE(servo.max_velocity);
   ASSERT_EQ(a.stages.size(), b.stages.size());
   for (std::size_t i = 0; i < a.stages.size(); ++i) {
     SCOPED_TRACE("stage " + std::to_string(i));
@@ -94,7 +116,32 @@ void expect_same_scene(const Scene& a, const Scene& b) {
     MHDEM_EXPECT_SAME_DOUBLE(stages[i].end.porosity);
     MHDEM_EXPECT_SAME_DOUBLE(stages[i].end.unbalanced_force_ratio);
     MHDEM_EXPECT_SAME_DOUBLE(stages[i].end.min_duration);
+    MHDEM_EXPECT_SAME_DOUBLE(stages[i].end.axial_strain);
+    EXPECT_EQ(a.stages[i].end.past_peak, b.stages[i].end.past_peak);
+    EXPECT_EQ(a.stages[i].end.cycles, b.stages[i].end.cycles);
+    EXPECT_EQ(a.stages[i].end.liquefaction, b.stages[i].end.liquefaction);
     EXPECT_EQ(a.stages[i].max_steps, b.stages[i].max_steps);
+    EXPECT_EQ(a.stages[i].ucm.layers, b.stages[i].ucm.layers);
+    MHDEM_EXPECT_SAME_DOUBLE(stages[i].ucm.undercompaction);
+    MHDEM_EXPECT_SAME_DOUBLE(stages[i].ucm.exponent);
+    MHDEM_EXPECT_SAME_DOUBLE(stages[i].ucm.void_ratio);
+    MHDEM_EXPECT_SAME_DOUBLE(stages[i].ucm.aspect_ratio);
+    MHDEM_EXPECT_SAME_DOUBLE(stages[i].ucm.compaction_speed);
+    MHDEM_EXPECT_SAME_DOUBLE(stages[i].ucm.layer_unbalanced_force_ratio);
+    MHDEM_EXPECT_SAME_DOUBLE(stages[i].stress);
+    MHDEM_EXPECT_SAME_DOUBLE(stages[i].stress_tolerance);
+    MHDEM_EXPECT_SAME_DOUBLE(stages[i].strain_rate);
+    MHDEM_EXPECT_SAME_DOUBLE(stages[i].time_scale);
+    MHDEM_EXPECT_SAME_DOUBLE(stages[i].inertial_warning);
+    MHDEM_EXPECT_SAME_DOUBLE(stages[i].inertial_error);
+    EXPECT_EQ(a.stages[i].amplitude, b.stages[i].amplitude);
+    MHDEM_EXPECT_SAME_DOUBLE(stages[i].q_cyc);
+    MHDEM_EXPECT_SAME_DOUBLE(stages[i].q_cyc_fraction);
+    MHDEM_EXPECT_SAME_DOUBLE(stages[i].q_f);
+    EXPECT_EQ(a.stages[i].q_f_from, b.stages[i].q_f_from);
+    MHDEM_EXPECT_SAME_DOUBLE(stages[i].stress_ratio);
+    MHDEM_EXPECT_SAME_DOUBLE(stages[i].liquefaction_strain);
+    MHDEM_EXPECT_SAME_DOUBLE(stages[i].liquefaction_p_ratio);
   }
   EXPECT_EQ(a.outputs.series_every, b.outputs.series_every);
   EXPECT_EQ(a.outputs.snapshot_every, b.outputs.snapshot_every);
@@ -246,6 +293,8 @@ TEST(SceneYaml, DefaultsForAbsentKeys) {
   EXPECT_EQ(s.stages[0].end.unbalanced_force_ratio, 1.0e-3);
   EXPECT_EQ(s.stages[0].end.min_duration, 0.0);
   EXPECT_EQ(s.stages[0].max_steps, 1000000);
+  EXPECT_EQ(s.servo.alpha, d.servo.alpha);
+  EXPECT_EQ(s.servo.max_velocity, d.servo.max_velocity);
   EXPECT_EQ(s.outputs.series_every, 100);
   EXPECT_EQ(s.outputs.snapshot_every, 0);
   EXPECT_TRUE(s.outputs.snapshot_at_stage_end);
@@ -307,6 +356,362 @@ TEST(SceneYaml, FitLimitIsInclusive) {
   EXPECT_EQ(config_error([] { load_scene(kMinimalScene, {"particles.count=224"}); }),
             "--set:0: particles.count: expected at most 223 disks to fit the walls at "
             "packing_fraction 0.5, got 224");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Stage kinds: generate, consolidate, monotonic, cyclic, hold
+
+TEST(SceneYaml, StagesSceneHasEveryValue) {
+  const fs::path dir = scratch_dir();
+  const Scene s = load_scene(stages_scene_in(dir)).scene;
+  const mhdem::Stage d; // the struct defaults
+  EXPECT_EQ(s.name, "stages demo");
+  EXPECT_EQ(s.servo.alpha, 0.4);
+  EXPECT_EQ(s.servo.max_velocity, 0.02);
+  ASSERT_EQ(s.stages.size(), 9u);
+
+  const mhdem::Stage& gen = s.stages[0];
+  EXPECT_EQ(gen.name, "gen");
+  EXPECT_EQ(gen.kind, mhdem::StageKind::generate);
+  EXPECT_EQ(gen.ucm.layers, 8);
+  EXPECT_EQ(gen.ucm.undercompaction, 0.2);
+  EXPECT_EQ(gen.ucm.exponent, 1.5);
+  EXPECT_EQ(gen.ucm.void_ratio, 0.3);
+  EXPECT_EQ(gen.ucm.aspect_ratio, 1.5);
+  EXPECT_EQ(gen.friction, 0.1);
+  EXPECT_EQ(gen.local_damping, 0.7);
+  EXPECT_EQ(gen.max_steps, 5000000);
+  EXPECT_TRUE(std::isnan(gen.stress));
+  EXPECT_TRUE(std::isnan(gen.strain_rate));
+  EXPECT_TRUE(std::isnan(gen.end.duration));
+  EXPECT_TRUE(std::isnan(gen.end.unbalanced_force_ratio));
+  for (double v : gen.wall_velocity) EXPECT_EQ(v, 0.0);
+
+  const mhdem::Stage& iso = s.stages[1];
+  EXPECT_EQ(iso.kind, mhdem::StageKind::consolidate);
+  EXPECT_EQ(iso.stress, 1.0e6);
+  EXPECT_EQ(iso.stress_tolerance, 0.01);
+  EXPECT_EQ(iso.local_damping, 0.7);
+  EXPECT_EQ(iso.end.unbalanced_force_ratio, 1.0e-4);
+  EXPECT_TRUE(std::isnan(iso.end.duration));
+  EXPECT_EQ(iso.ucm.layers, d.ucm.layers);
+  EXPECT_EQ(iso.max_steps, d.max_steps);
+
+  const mhdem::Stage& shear = s.stages[2];
+  EXPECT_EQ(shear.kind, mhdem::StageKind::monotonic);
+  EXPECT_EQ(shear.strain_rate, 1.667e-4);
+  EXPECT_EQ(shear.time_scale, 1000.0);
+  EXPECT_EQ(shear.stress, 1.0e6);
+  EXPECT_EQ(shear.inertial_warning, 2.0e-3);
+  EXPECT_EQ(shear.inertial_error, 2.0e-2);
+  EXPECT_EQ(shear.end.axial_strain, 0.1);
+  EXPECT_TRUE(shear.end.past_peak);
+  EXPECT_TRUE(std::isnan(shear.end.duration));
+  EXPECT_EQ(shear.stress_tolerance, d.stress_tolerance);
+
+  const mhdem::Stage& cyc = s.stages[3];
+  EXPECT_EQ(cyc.kind, mhdem::StageKind::cyclic);
+  EXPECT_EQ(cyc.strain_rate, 1.667e-4);
+  EXPECT_EQ(cyc.time_scale, 1000.0);
+  EXPECT_TRUE(std::isnan(cyc.stress)); // the lateral stress at the stage start
+  EXPECT_EQ(cyc.inertial_warning, 1e-3);
+  EXPECT_EQ(cyc.inertial_error, 1e-2);
+  EXPECT_EQ(cyc.amplitude, mhdem::CyclicAmplitude::fraction_of_qf);
+  EXPECT_EQ(cyc.q_cyc_fraction, 0.8333);
+  EXPECT_TRUE(std::isnan(cyc.q_f));
+  EXPECT_EQ(cyc.q_f_from, (dir / "monotonic.h5").lexically_normal().string());
+  EXPECT_TRUE(std::isnan(cyc.q_cyc));
+  EXPECT_TRUE(std::isnan(cyc.stress_ratio));
+  EXPECT_EQ(cyc.liquefaction_strain, 0.04);
+  EXPECT_EQ(cyc.liquefaction_p_ratio, 0.1);
+  EXPECT_EQ(cyc.end.cycles, 5);
+  EXPECT_TRUE(cyc.end.liquefaction);
+  EXPECT_TRUE(std::isnan(cyc.end.axial_strain));
+  EXPECT_FALSE(cyc.end.past_peak);
+
+  const mhdem::Stage& cyc_qf = s.stages[4];
+  EXPECT_EQ(cyc_qf.amplitude, mhdem::CyclicAmplitude::fraction_of_qf); // the default
+  EXPECT_EQ(cyc_qf.q_cyc_fraction, 5.0 / 6.0);
+  EXPECT_EQ(cyc_qf.q_f, 2.5e6);
+  EXPECT_EQ(cyc_qf.q_f_from, "");
+  EXPECT_EQ(cyc_qf.strain_rate, 2.0e-4);
+  EXPECT_EQ(cyc_qf.time_scale, 1.0);
+  EXPECT_EQ(cyc_qf.end.cycles, 3);
+  EXPECT_FALSE(cyc_qf.end.liquefaction);
+  EXPECT_EQ(cyc_qf.liquefaction_strain, 0.05);
+  EXPECT_EQ(cyc_qf.liquefaction_p_ratio, 0.05);
+
+  const mhdem::Stage& cyc_value = s.stages[5];
+  EXPECT_EQ(cyc_value.amplitude, mhdem::CyclicAmplitude::value);
+  EXPECT_EQ(cyc_value.q_cyc, 8.0e5);
+  EXPECT_EQ(cyc_value.stress, 5.0e5);
+  EXPECT_EQ(cyc_value.q_cyc_fraction, 5.0 / 6.0);
+  EXPECT_EQ(cyc_value.end.cycles, 0); // no end block: liquefaction (default true) ends it
+  EXPECT_TRUE(cyc_value.end.liquefaction);
+
+  const mhdem::Stage& cyc_csr = s.stages[6];
+  EXPECT_EQ(cyc_csr.amplitude, mhdem::CyclicAmplitude::stress_ratio);
+  EXPECT_EQ(cyc_csr.stress_ratio, 0.2);
+  EXPECT_TRUE(std::isnan(cyc_csr.q_cyc));
+  EXPECT_TRUE(std::isnan(cyc_csr.q_f));
+  EXPECT_EQ(cyc_csr.end.duration, 0.5);
+  EXPECT_EQ(cyc_csr.end.min_duration, 0.01);
+  EXPECT_TRUE(cyc_csr.end.liquefaction);
+
+  const mhdem::Stage& rest = s.stages[7];
+  EXPECT_EQ(rest.kind, mhdem::StageKind::hold);
+  EXPECT_EQ(rest.stress, 1.0e6);
+  EXPECT_EQ(rest.end.duration, 0.01);
+  EXPECT_TRUE(std::isnan(rest.strain_rate));
+
+  const mhdem::Stage& still = s.stages[8];
+  EXPECT_EQ(still.kind, mhdem::StageKind::hold);
+  EXPECT_TRUE(std::isnan(still.stress)); // walls fixed
+  EXPECT_EQ(still.end.duration, 0.02);
+  EXPECT_EQ(still.end.unbalanced_force_ratio, 1.0e-5);
+  fs::remove_all(dir);
+}
+
+TEST(SceneYaml, StagesSceneRecordsTheLinesOfTheNewKeys) {
+  const fs::path dir = scratch_dir();
+  const auto loaded = load_scene(stages_scene_in(dir));
+  EXPECT_EQ(loaded.lines.at("servo.alpha"), 10);
+  EXPECT_EQ(loaded.lines.at("stages.0.ucm.layers"), 14);
+  EXPECT_EQ(loaded.lines.at("stages.1.stress"), 20);
+  EXPECT_EQ(loaded.lines.at("stages.2.end.past_peak"), 31);
+  EXPECT_EQ(loaded.lines.at("stages.3.q_f_from"), 38);
+  fs::remove_all(dir);
+}
+
+TEST(SceneYaml, NewKeysDefaultWhenAbsent) {
+  const fs::path dir = scratch_dir();
+  const Scene s = load_scene(write_file(dir / "s.yaml", R"(name: defaults
+particles: {source: generate, count: 100}
+stages:
+  - {name: gen, kind: generate}
+  - {name: iso, kind: consolidate, stress: 2.0e5}
+  - {name: shear, kind: monotonic, strain_rate: 1.0e-3, end: {duration: 1.0}}
+  - {name: cyc, kind: cyclic, strain_rate: 1.0e-3, q_f: 1.0e6}
+)"))
+                      .scene;
+  const mhdem::Stage d;
+  const mhdem::UcmSettings u;
+  EXPECT_EQ(s.servo.alpha, 0.1); // the documented default (docs/model.md, servo walls)
+  EXPECT_EQ(s.servo.max_velocity, 0.05);
+  ASSERT_EQ(s.stages.size(), 4u);
+  EXPECT_EQ(s.stages[0].ucm.layers, u.layers);
+  EXPECT_EQ(s.stages[0].ucm.undercompaction, u.undercompaction);
+  EXPECT_EQ(s.stages[0].ucm.exponent, u.exponent);
+  EXPECT_EQ(s.stages[0].ucm.void_ratio, u.void_ratio);
+  EXPECT_EQ(s.stages[0].ucm.aspect_ratio, u.aspect_ratio);
+  EXPECT_EQ(s.stages[1].stress_tolerance, d.stress_tolerance);
+  EXPECT_EQ(s.stages[2].time_scale, 1.0);
+  EXPECT_EQ(s.stages[2].inertial_warning, d.inertial_warning);
+  EXPECT_EQ(s.stages[2].inertial_error, d.inertial_error);
+  EXPECT_TRUE(std::isnan(s.stages[2].stress));
+  EXPECT_TRUE(std::isnan(s.stages[2].end.axial_strain));
+  EXPECT_FALSE(s.stages[2].end.past_peak);
+  EXPECT_EQ(s.stages[3].amplitude, mhdem::CyclicAmplitude::fraction_of_qf);
+  EXPECT_EQ(s.stages[3].q_cyc_fraction, d.q_cyc_fraction);
+  EXPECT_EQ(s.stages[3].liquefaction_strain, d.liquefaction_strain);
+  EXPECT_EQ(s.stages[3].liquefaction_p_ratio, d.liquefaction_p_ratio);
+  EXPECT_EQ(s.stages[3].end.cycles, 0);
+  EXPECT_TRUE(s.stages[3].end.liquefaction);
+  fs::remove_all(dir);
+}
+
+TEST(SceneYaml, GenerateDerivesTheProvisionalBox) {
+  const fs::path dir = scratch_dir();
+  const Scene s = load_scene(stages_scene_in(dir)).scene;
+  // count 400, d in [6, 9] mm, void_ratio 0.3, aspect_ratio 1.5; computed as the loader does.
+  const double mean_d2 = (6.0e-3 * 6.0e-3 + 6.0e-3 * 9.0e-3 + 9.0e-3 * 9.0e-3) / 3.0;
+  const double solid_area = 400.0 * std::numbers::pi * mean_d2 / 4.0;
+  const double width = std::sqrt(solid_area * (1.0 + 0.3) / 1.5);
+  EXPECT_EQ(s.box.x_min, 0.0);
+  EXPECT_EQ(s.box.x_max, width);
+  EXPECT_EQ(s.box.y_min, 0.0);
+  EXPECT_EQ(s.box.y_max, 2.0 * (1.5 * width));
+  // W H = A_s (1 + e_t), H = aspect_ratio W.
+  EXPECT_NEAR(width * 1.5 * width, solid_area * 1.3, 1e-12 * solid_area);
+  EXPECT_NEAR(width, 0.1246, 1e-4);
+  // The skin default still applies to the generated disks.
+  EXPECT_EQ(s.neighbour.skin, 0.2 * 6.0e-3);
+  fs::remove_all(dir);
+}
+
+TEST(SceneYaml, GenerateFitDependsOnThePackingFractionOnly) {
+  const fs::path dir = scratch_dir();
+  // capacity / count = 2 packing_fraction (1 + void_ratio): 0.4 with void_ratio 0.25 is the limit.
+  const auto fits = [&](const std::string& particles, const std::string& ucm) {
+    return load_scene(ucm_scene_in(dir, particles, ucm)).scene.particles.count;
+  };
+  EXPECT_EQ(fits("{source: generate, count: 100, packing_fraction: 0.4}", "{void_ratio: 0.25}"),
+            100);
+  EXPECT_EQ(fits("{source: generate, count: 1000000, packing_fraction: 0.4}", "{void_ratio: 0.25}"),
+            1000000);
+  const std::string path = ucm_scene_in(
+      dir, "{source: generate, count: 100, packing_fraction: 0.39}", "{void_ratio: 0.25}");
+  EXPECT_EQ(config_error([&] { load_scene(path); }),
+            path + ":2: particles.packing_fraction: expected a number >= 1 / (2 (1 + "
+                   "ucm.void_ratio)) = 0.4 (the disks must fit the provisional UCM box, twice the "
+                   "specimen height), got 0.39");
+  fs::remove_all(dir);
+}
+
+TEST(SceneYaml, GenerateDiametersMustGiveAFiniteBox) {
+  const fs::path dir = scratch_dir();
+  const std::string path = ucm_scene_in(
+      dir, "{source: generate, count: 100, diameter: {min: 1.0e200, max: 1.0e200}}", "{}");
+  EXPECT_EQ(config_error([&] { load_scene(path); }).substr(0, path.size() + 40),
+            path + ":2: particles.diameter: expected diamete");
+  fs::remove_all(dir);
+}
+
+TEST(SceneYaml, QfFromIsResolvedAgainstTheSceneFolder) {
+  const fs::path dir = scratch_dir();
+  fs::create_directories(dir / "runs");
+  write_file(dir / "runs" / "mono.h5", "stand-in");
+  const std::string path = write_file(dir / "sub" / "s.yaml", "");
+  fs::create_directories(dir / "sub");
+  write_file(path, R"(name: q_f_from
+particles: {source: generate, count: 100}
+walls: {x_min: 0.0, x_max: 0.1, y_min: 0.0, y_max: 0.2}
+stages:
+  - {name: cyc, kind: cyclic, strain_rate: 1.0e-4, q_f_from: ../runs/mono.h5}
+)");
+  const Scene s = load_scene(path).scene;
+  EXPECT_EQ(s.stages[0].q_f_from, (dir / "runs" / "mono.h5").lexically_normal().string());
+  EXPECT_TRUE(fs::path(s.stages[0].q_f_from).is_absolute());
+  // Overridden: still relative to the scene folder, and a missing file is located at --set.
+  EXPECT_EQ(
+      load_scene(path, {"stages.cyc.q_f_from=../runs/../runs/mono.h5"}).scene.stages[0].q_f_from,
+      (dir / "runs" / "mono.h5").lexically_normal().string());
+  EXPECT_EQ(config_error([&] { load_scene(path, {"stages.cyc.q_f_from=nope.h5"}); }),
+            "--set:0: stages.0.q_f_from: expected a readable file, got 'nope.h5' (no such file: " +
+                (dir / "sub" / "nope.h5").lexically_normal().string() + ")");
+  // q_f given as well: q_f_from is an error whether or not its file exists.
+  EXPECT_EQ(config_error([&] { load_scene(path, {"stages.cyc.q_f=1.0e6"}); }),
+            path + ":5: stages.0.q_f_from: expected no q_f_from when q_f is given (q_f_from only "
+                   "supplies q_f), got '../runs/mono.h5'");
+  fs::remove_all(dir);
+}
+
+TEST(SceneYaml, OverridesReachTheNewKeys) {
+  const fs::path dir = scratch_dir();
+  const std::string path = stages_scene_in(dir);
+  const Scene s =
+      load_scene(path, {"servo.alpha=1", "stages.gen.ucm.layers=1",
+                        "stages.shear.end.axial_strain=0.2", "stages.cyc.end.cycles=0",
+                        "stages.cyc_qf={name: cyc_qf, kind: cyclic, strain_rate: 1.0e-4, "
+                        "amplitude: value, q_cyc: 3.0e5}"})
+          .scene;
+  EXPECT_EQ(s.servo.alpha, 1.0);
+  EXPECT_EQ(s.stages[0].ucm.layers, 1);
+  EXPECT_EQ(s.stages[2].end.axial_strain, 0.2);
+  EXPECT_EQ(s.stages[3].end.cycles, 0);
+  EXPECT_TRUE(s.stages[3].end.liquefaction);
+  EXPECT_EQ(s.stages[4].amplitude, mhdem::CyclicAmplitude::value);
+  EXPECT_EQ(s.stages[4].q_cyc, 3.0e5);
+  EXPECT_TRUE(std::isnan(s.stages[4].q_f));
+  // Switching an amplitude makes the old amplitude's key an error, located at its line.
+  EXPECT_EQ(config_error([&] { load_scene(path, {"stages.cyc_value.amplitude=stress_ratio"}); }),
+            path + ":52: stages.5.q_cyc: expected no q_cyc with amplitude stress_ratio (it "
+                   "applies to amplitude value), got '8.0e5'");
+  EXPECT_EQ(config_error([&] { load_scene(path, {"stages.cyc_csr.amplitude=value"}); }),
+            path + ":57: stages.6.stress_ratio: expected no stress_ratio with amplitude value (it "
+                   "applies to amplitude stress_ratio), got '0.2'");
+  EXPECT_EQ(config_error([&] {
+              load_scene(path, {"stages.still={name: still, kind: cyclic, strain_rate: 1.0e-4, "
+                                "amplitude: value}"});
+            }),
+            "--set:0: stages.8.q_cyc: expected a value with amplitude value [Pa], got nothing");
+  // The first stage no longer generate: walls are required again.
+  EXPECT_EQ(config_error([&] { load_scene(path, {"stages.gen.kind=relax"}); }),
+            path + ":4: walls: expected a value (the key is required), got nothing");
+  // A generate stage elsewhere.
+  EXPECT_EQ(config_error([&] { load_scene(path, {"stages.rest.kind=generate"}); }),
+            "--set:0: stages.7.kind: expected generate only as the first stage, at most once (it "
+            "creates the specimen; this is stage 7), got generate");
+  fs::remove_all(dir);
+}
+
+TEST(SceneYaml, NewStageErrorMessagesAreExact) {
+  const std::string bad = kTestDir + "/bad_scenes/";
+  const auto error = [&](const std::string& name) {
+    return config_error([&] { load_scene(bad + name); });
+  };
+  EXPECT_EQ(error("activate_bonds.yaml"),
+            bad + "activate_bonds.yaml:7: stages.1.kind: expected a stage kind this build supports "
+                  "(the MH bond model arrives with issue 4), got activate_bonds");
+  EXPECT_EQ(error("walls_with_generate.yaml"),
+            bad + "walls_with_generate.yaml:4: walls: expected no walls when the first stage is "
+                  "generate (UCM sizes the box), got walls");
+  EXPECT_EQ(error("generate_with_csv_source.yaml"),
+            bad + "generate_with_csv_source.yaml:3: particles.source: expected generate when the "
+                  "first stage is generate (UCM places the disks), got 'csv'");
+  EXPECT_EQ(error("strain_rate_on_relax.yaml"),
+            bad + "strain_rate_on_relax.yaml:6: stages.0.strain_rate: expected no strain_rate for "
+                  "a relax stage (it applies to monotonic and cyclic), got '1.0e-4'");
+  EXPECT_EQ(error("wall_velocity_on_hold.yaml"),
+            bad + "wall_velocity_on_hold.yaml:6: stages.0.wall_velocity: expected no "
+                  "wall_velocity for a hold stage (it applies to move_walls), got a mapping");
+  EXPECT_EQ(error("porosity_on_hold.yaml"),
+            bad + "porosity_on_hold.yaml:6: stages.0.end.porosity: expected no porosity for a "
+                  "hold stage (it applies to move_walls and relax), got '0.2'");
+  EXPECT_EQ(error("monotonic_without_end.yaml"),
+            bad + "monotonic_without_end.yaml:7: stages.1.end: expected axial_strain, past_peak: "
+                  "true or duration for a monotonic stage, got no end");
+  EXPECT_EQ(error("cyclic_without_end.yaml"),
+            bad + "cyclic_without_end.yaml:10: stages.0.end: expected cycles > 0 or liquefaction: "
+                  "true for a cyclic stage, got cycles 0 and liquefaction false");
+  EXPECT_EQ(error("hold_without_duration.yaml"),
+            bad + "hold_without_duration.yaml:6: stages.0.end: expected duration for a hold "
+                  "stage, got no duration");
+  EXPECT_EQ(error("consolidate_without_stress.yaml"),
+            bad + "consolidate_without_stress.yaml:6: stages.0.stress: expected a value for a "
+                  "consolidate stage (its isotropic target) [Pa], got nothing");
+  EXPECT_EQ(error("monotonic_without_strain_rate.yaml"),
+            bad + "monotonic_without_strain_rate.yaml:6: stages.0.strain_rate: expected a value "
+                  "for a monotonic stage [1/s], got nothing");
+  EXPECT_EQ(error("cyclic_value_without_q_cyc.yaml"),
+            bad + "cyclic_value_without_q_cyc.yaml:6: stages.0.q_cyc: expected a value with "
+                  "amplitude value [Pa], got nothing");
+  EXPECT_EQ(error("cyclic_without_q_f.yaml"),
+            bad + "cyclic_without_q_f.yaml:6: stages.0.q_f: expected q_f or q_f_from with "
+                  "amplitude fraction_of_qf, got neither");
+  EXPECT_EQ(error("q_f_and_q_f_from.yaml"),
+            bad + "q_f_and_q_f_from.yaml:6: stages.0.q_f_from: expected no q_f_from when q_f is "
+                  "given (q_f_from only supplies q_f), got '../data_yaml/packing.csv'");
+  EXPECT_EQ(error("q_f_from_missing_file.yaml"),
+            bad +
+                "q_f_from_missing_file.yaml:6: stages.0.q_f_from: expected a readable file, got "
+                "'no_such_monotonic.h5' (no such file: " +
+                fs::absolute(bad + "no_such_monotonic.h5").lexically_normal().string() + ")");
+  EXPECT_EQ(error("generate_not_first.yaml"),
+            bad + "generate_not_first.yaml:7: stages.1.kind: expected generate only as the first "
+                  "stage, at most once (it creates the specimen; this is stage 1), got generate");
+  EXPECT_EQ(error("time_scale_below_one.yaml"),
+            bad + "time_scale_below_one.yaml:6: stages.0.time_scale: expected a number >= 1, got "
+                  "0.5");
+  EXPECT_EQ(error("ucm_layers_zero.yaml"),
+            bad + "ucm_layers_zero.yaml:5: stages.0.ucm.layers: expected an integer in [1, 100], "
+                  "got 0");
+  EXPECT_EQ(error("inertial_error_below_warning.yaml"),
+            bad + "inertial_error_below_warning.yaml:10: stages.0.inertial_error: expected a "
+                  "number >= inertial_warning (0.01), got 1.0e-3");
+  EXPECT_EQ(error("inertial_warning_above_default_error.yaml"),
+            bad + "inertial_warning_above_default_error.yaml:6: stages.0.inertial_warning: "
+                  "expected a number in (0, 0.01] (at most inertial_error, here its default), got "
+                  "0.05");
+  EXPECT_EQ(error("unknown_amplitude.yaml"),
+            bad + "unknown_amplitude.yaml:6: stages.0.amplitude: expected one of: value, "
+                  "fraction_of_qf, stress_ratio, got 'double'");
+}
+
+TEST(SceneYaml, UnknownStageKindListsTheSupportedKinds) {
+  EXPECT_EQ(config_error([] { load_scene(kMinimalScene, {"stages.0.kind=shear"}); }),
+            "--set:0: stages.0.kind: expected one of: move_walls, relax, generate, consolidate, "
+            "monotonic, cyclic, hold, got 'shear'");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -485,8 +890,8 @@ class BadSceneTest : public ::testing::TestWithParam<BadScene> {};
 
 } // namespace
 
-TEST(SceneYaml, AtLeastFourteenBadScenes) {
-  EXPECT_GE(bad_scenes().size(), 14u);
+TEST(SceneYaml, AtLeastFiftyBadScenes) {
+  EXPECT_GE(bad_scenes().size(), 50u);
 }
 
 TEST_P(BadSceneTest, ThrowsConfigErrorAtFileLineAndKeyPath) {
@@ -547,6 +952,42 @@ TEST(SceneYaml, RoundTripIsBitExactForAwkwardDoubles) {
   s.stages[0].name = "true";
   s.stages[1].name = "~";
   expect_round_trip(s, dir);
+  fs::remove_all(dir);
+}
+
+TEST(SceneYaml, RoundTripStagesScene) {
+  const fs::path dir = scratch_dir();
+  const Scene s = load_scene(stages_scene_in(dir)).scene;
+  expect_round_trip(s, dir);
+  // Awkward doubles in the new fields (the box is derived, so particles and ucm stay as loaded).
+  Scene t = s;
+  t.servo.alpha = 1.0 / 3.0;
+  t.servo.max_velocity = 0.1 + 0.2;
+  t.stages[1].stress = 5e-324;
+  t.stages[2].strain_rate = 1.0 / 7.0;
+  t.stages[2].end.axial_strain = 0.30000000000000004;
+  t.stages[3].q_cyc_fraction = 2.0 / 3.0;
+  t.stages[4].q_f = 6.02214076e23;
+  t.stages[6].stress_ratio = 0.1 + 0.2;
+  t.stages[7].name = "generate";
+  expect_round_trip(t, dir);
+  fs::remove_all(dir);
+}
+
+TEST(SceneYaml, EmittedStagesSceneHasNoWalls) {
+  const fs::path dir = scratch_dir();
+  const std::string text = mhdem::io::emit_resolved_yaml(load_scene(stages_scene_in(dir)).scene);
+  EXPECT_EQ(text.find("walls"), std::string::npos) << text; // the box is derived
+  EXPECT_NE(text.find("kind: generate"), std::string::npos) << text;
+  EXPECT_NE(text.find("kind: hold"), std::string::npos) << text;
+  EXPECT_NE(text.find("amplitude: stress_ratio"), std::string::npos) << text;
+  EXPECT_NE(text.find("servo:"), std::string::npos) << text;
+  EXPECT_EQ(text.find("nan"), std::string::npos) << text;
+  // A scene with walls keeps them, and gets the servo defaults.
+  const std::string minimal = mhdem::io::emit_resolved_yaml(load_scene(kMinimalScene).scene);
+  EXPECT_NE(minimal.find("walls:"), std::string::npos) << minimal;
+  EXPECT_NE(minimal.find("alpha: 0.1"), std::string::npos) << minimal;
+  EXPECT_EQ(minimal.find("strain_rate"), std::string::npos) << minimal;
   fs::remove_all(dir);
 }
 

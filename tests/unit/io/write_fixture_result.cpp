@@ -92,8 +92,24 @@ int main(int argc, char** argv) {
     s1.walls.force = {0.0, 0.0, 30.0, 0.0};
     w.write_snapshot(s1);
 
+    // The /cycles table of a cyclic stage: three cycles, values as literals.
+    w.write_table(
+        "cycles",
+        {{"cycle", "1", "cycle number", {1.0, 2.0, 3.0}},
+         {"q_max", "Pa", "largest deviator stress in the cycle", {50000.0, 50125.5, 49980.25}},
+         {"q_min", "Pa", "smallest deviator stress", {-50000.0, -49900.75, -50010.5}},
+         {"eps_max", "1", "largest axial strain", {1.25e-4, 1.5e-4, 1.875e-4}},
+         {"eps_min", "1", "smallest axial strain", {-1e-4, -0.75e-4, -0.5e-4}},
+         {"E_d", "Pa", "(q_max - q_min)/(eps_max - eps_min)", {4.4e8, 4.45e8, 4.2e8}},
+         {"A_L", "Pa", "loop area (shoelace)", {1.5, 1.625, 1.75}},
+         {"lambda_d", "1", "A_L / (4 pi A_T)", {0.053, 0.055, 0.061}},
+         {"start_time", "s", "cycle start (+q_cyc reversal)", {0.5, 0.75, 1.0}},
+         {"end_time", "s", "cycle end", {0.75, 1.0, 1.25}}});
+
     w.set_summary("porosity", 0.21);
     w.set_summary("steps", 1500.0);
+    w.set_summary("q_f", 60000.5);
+    w.set_summary("q_f_strain", 0.0125);
     w.finish();
   } catch (const std::exception& e) {
     std::cerr << "write_fixture_result: " << e.what() << '\n';

@@ -8,29 +8,14 @@
 #include "core/particle_generator.hpp"
 #include "mhdem/errors.hpp"
 #include "sim/stage_runner.hpp"
+#include "support/memory_sink.hpp"
 #include "support/test_scene.hpp"
 
 namespace mhdem {
 namespace {
 
-struct MemorySink : ResultSink {
-  std::vector<SeriesChannel> channels;
-  std::vector<std::vector<double>> rows;
-  std::vector<Snapshot> snapshots;
-  std::map<std::string, double> summary;
-  void begin(const std::string&, const Provenance&, const std::vector<SeriesChannel>& c) override {
-    channels = c;
-  }
-  void append_series(const std::vector<double>& r) override { rows.push_back(r); }
-  void write_snapshot(const Snapshot& s) override { snapshots.push_back(s); }
-  void set_summary(const std::string& k, double v) override { summary[k] = v; }
-  void finish() override {}
-  double column(std::size_t row, const std::string& name) const {
-    for (std::size_t c = 0; c < channels.size(); ++c)
-      if (channels[c].name == name) return rows.at(row).at(c);
-    throw std::out_of_range(name);
-  }
-};
+using test::MemorySink;
+
 
 Scene compress_scene() {
   Scene s = test::basic_scene();

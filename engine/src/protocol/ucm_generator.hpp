@@ -1,0 +1,26 @@
+#pragma once
+// Multi-layer with undercompaction (UCM, Jiang, Konrad & Leroueil 2003; physics.md §5.2).
+
+#include <vector>
+
+#include "mhdem/scene.hpp"
+#include "sim/simulation.hpp"
+
+namespace mhdem::protocol {
+
+struct UcmReport {
+  double void_ratio = 0.0; // planar void ratio of the whole specimen
+  // Of N_L equal-height horizontal strips of the interior (one mean diameter from the bottom and
+  // top walls left out: the wall effect), bottom first.
+  std::vector<double> layer_void_ratio;
+  std::int64_t steps = 0;
+};
+
+// Replaces sim's disks (their radii are kept, in a seeded random layer order) by a UCM specimen
+// of width W = sqrt(A_s (1 + e_t) / aspect) and height aspect * W, and its walls by that box.
+UcmReport generate_ucm(const Scene& scene, const Stage& stage, Simulation& sim);
+
+// Solid area of the disks inside the horizontal band y_low <= y < y_high (exact circle segments).
+double solid_area_in_band(const ParticleSet& particles, double y_low, double y_high);
+
+} // namespace mhdem::protocol

@@ -1,0 +1,6 @@
+# expect: stages.0.end.cycles
+name: end.cycles on a monotonic stage
+particles: {source: generate, count: 100}
+walls: {x_min: 0.0, x_max: 0.1, y_min: 0.0, y_max: 0.2}
+stages:
+  - {name: shear, kind: monotonic, strain_rate: 1.0e-4, end: {axial_strain: 0.1, cycles: 2}}

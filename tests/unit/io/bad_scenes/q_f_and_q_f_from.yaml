@@ -1,0 +1,6 @@
+# expect: stages.0.q_f_from
+name: both q_f and q_f_from
+particles: {source: generate, count: 100}
+walls: {x_min: 0.0, x_max: 0.1, y_min: 0.0, y_max: 0.2}
+stages:
+  - {name: cyc, kind: cyclic, strain_rate: 1.0e-4, q_f: 2.0e6, q_f_from: ../data_yaml/packing.csv}
