@@ -33,3 +33,11 @@ foreach(example specimen_consolidate monotonic_dry cyclic_dry)
             ${CMAKE_CURRENT_BINARY_DIR}/${example}.h5)
   set_tests_properties(example_${example}_result PROPERTIES FIXTURES_REQUIRED example_${example})
 endforeach()
+
+# q_f of a monotonic result drives the amplitude of a later cyclic scene (q_f_from).
+add_test(NAME example_cyclic_from_qf
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cyclic_from_qf.py $<TARGET_FILE:mhdem>
+          ${CMAKE_CURRENT_BINARY_DIR}/specimen_consolidate.h5 ${CMAKE_CURRENT_BINARY_DIR}/monotonic_dry.h5
+          ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(example_cyclic_from_qf PROPERTIES
+  FIXTURES_REQUIRED "example_specimen_consolidate;example_monotonic_dry" TIMEOUT 900 LABELS protocol)

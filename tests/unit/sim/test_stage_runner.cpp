@@ -16,7 +16,6 @@ namespace {
 
 using test::MemorySink;
 
-
 Scene compress_scene() {
   Scene s = test::basic_scene();
   s.box = {0.0, 0.12, 0.0, 0.24};
