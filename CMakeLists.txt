@@ -42,6 +42,12 @@ add_custom_target(mhdem_version
   COMMENT "Recording git describe")
 
 add_subdirectory(engine)
+# Optional parts, each added once its directory has a CMakeLists.txt.
+foreach(part render tools)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()
 
 if(MHDEM_BUILD_TESTS)
   enable_testing()
