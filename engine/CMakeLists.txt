@@ -16,8 +16,15 @@ add_library(mhdem_core STATIC
   src/sim/progress.cpp
   src/sim/pore_fluid_coupling.cpp
   src/sim/stage_runner.cpp
+  src/sim/checkpoint_state.cpp
   src/measure/loops.cpp
   src/measure/contact_stress.cpp
+  src/measure/fabric.cpp
+  src/measure/force_chains.cpp
+  src/measure/apr.cpp
+  src/measure/bond_rates.cpp
+  src/measure/saturation.cpp
+  src/measure/recorders.cpp
   src/protocol/ucm_generator.cpp
   src/protocol/bond_activation.cpp
   src/contact/bond_store.cpp
@@ -44,6 +51,7 @@ add_library(mhdem_io STATIC
   src/io/hdf5_writer.cpp
   src/io/hdf5_reader.cpp
   src/io/result_info.cpp
+  src/io/checkpoint.cpp
 )
 target_link_libraries(mhdem_io PUBLIC mhdem_headers yaml-cpp hdf5::hdf5_cpp hdf5::hdf5)
 

@@ -12,14 +12,18 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "io/checkpoint.hpp"
 #include "io/hdf5_writer.hpp"
 #include "io/result_info.hpp"
 #include "mhdem/errors.hpp"
 #include "mhdem/version.hpp"
+#include "protocol/bond_activation.hpp"
 #include "scene_setup.hpp"
+#include "sim/checkpoint_state.hpp"
 #include "sim/stage_runner.hpp"
 
 namespace {
@@ -40,6 +44,7 @@ commands:
 
 constexpr const char* kRunHelp =
     R"(usage: mhdem run SCENE [-o OUT.h5] [--set key.path=value]... [--threads N] [--quiet]
+                 [--checkpoint-every N] [--resume]
 
 Runs every stage of SCENE and writes OUT.h5 (default: <scene name>.h5 in the current
 folder). The file is written as OUT.h5.partial and renamed when the run completes.
@@ -47,6 +52,9 @@ folder). The file is written as OUT.h5.partial and renamed when the run complete
   --set key.path=value  override a scene value (repeatable), e.g. --set particles.count=800
   --threads N           OpenMP threads (default 1); results are identical for any N
   --quiet               no progress display
+  --checkpoint-every N  write OUT.h5.ckpt every N steps (= --set outputs.checkpoint_every=N)
+  --resume              continue from OUT.h5.ckpt if present (same scene, config and mhdem
+                        version); the result is bitwise the one of an uninterrupted run
 )";
 
 constexpr const char* kCheckHelp = R"(usage: mhdem check SCENE [--set key.path=value]...
@@ -63,8 +71,8 @@ Prints what a result file holds: provenance, series, snapshots and summary value
 constexpr const char* kBenchHelp =
     R"(usage: mhdem bench SCENE [--steps N] [--name NAME] [--threads N] [--set key.path=value]...
 
-Prepares SCENE, applies its first stage's wall motion and runs N steps (default 2000) without
-output, then prints one line:
+Prepares SCENE, runs its leading activate_bonds stages (untimed), applies the next stage's wall
+motion and drainage and runs N steps (default 2000) without output, then prints one line:
   name=NAME threads=N particles=P particle_steps_per_s=R wall_s=S peak_rss_mb=M
 )";
 
@@ -73,7 +81,8 @@ struct Options {
   std::vector<std::string> overrides;
   int threads = 1;
   long long steps = 2000;
-  bool quiet = false, help = false;
+  long long checkpoint_every = -1; // -1: as the scene says
+  bool quiet = false, help = false, resume = false;
 };
 
 [[noreturn]] void usage_error(const std::string& msg) {
@@ -116,6 +125,10 @@ Options parse(int argc, char** argv) {
       o.name = value();
     else if (a == "--quiet")
       o.quiet = true;
+    else if (a == "--checkpoint-every")
+      o.checkpoint_every = parse_count(a, value(), 0);
+    else if (a == "--resume")
+      o.resume = true;
     else if (a == "--version") {
       std::printf("mhdem %s\n", kVersion);
       std::exit(0);
@@ -162,9 +175,29 @@ int cmd_check(const Options& o) {
 
 int cmd_run(const Options& o, int argc, char** argv) {
   omp_set_num_threads(o.threads);
-  auto run = mhdem::app::prepare_run(o.target, o.overrides);
+  std::vector<std::string> overrides = o.overrides;
+  if (o.checkpoint_every >= 0)
+    overrides.push_back("outputs.checkpoint_every=" + std::to_string(o.checkpoint_every));
+  auto run = mhdem::app::prepare_run(o.target, overrides);
   const mhdem::Scene& scene = run.loaded.scene;
   const std::string out = o.output.empty() ? scene.name + ".h5" : o.output;
+  const std::string ckpt = out + ".ckpt";
+  std::optional<mhdem::io::CheckpointFile> resume;
+  if (o.resume) {
+    std::error_code ec;
+    if (std::filesystem::exists(ckpt, ec)) {
+      resume = mhdem::io::read_checkpoint(ckpt);
+      if (resume->code_version != kVersion)
+        throw mhdem::ConfigError(ckpt + ": expected a checkpoint of mhdem " + kVersion +
+                                 ", got one of mhdem " + resume->code_version);
+      if (resume->config != run.resolved_yaml)
+        throw mhdem::ConfigError(ckpt + ": expected a checkpoint of this scene and config (" +
+                                 o.target +
+                                 " with these --set values), got one of a different config");
+    } else if (!o.quiet) {
+      std::fprintf(stderr, "mhdem: no checkpoint %s: starting from the beginning\n", ckpt.c_str());
+    }
+  }
   mhdem::Provenance prov{kVersion,
                          scene.seed,
                          o.threads,
@@ -173,14 +206,30 @@ int cmd_run(const Options& o, int argc, char** argv) {
                          std::filesystem::absolute(o.target).string(),
                          command_line(argc, argv)};
   mhdem::io::Hdf5Writer writer(out);
-  writer.begin(run.resolved_yaml, prov, mhdem::series_channels());
+  writer.begin(run.resolved_yaml, prov, mhdem::series_channels(scene));
+  // With checkpoints the output so far is journalled, so that each checkpoint holds it.
+  const std::int64_t every = scene.outputs.checkpoint_every;
+  mhdem::JournalSink sink(writer, every > 0);
+  mhdem::CheckpointControl checkpoints;
+  checkpoints.every = every;
+  checkpoints.write = [&](const std::string& state) {
+    mhdem::io::write_checkpoint(ckpt, {kVersion, run.resolved_yaml, state, sink.journal()});
+  };
+  if (resume) {
+    sink.replay(resume->journal);
+    checkpoints.resume = &resume->state;
+    if (!o.quiet) std::fprintf(stderr, "mhdem: resuming from %s\n", ckpt.c_str());
+  }
   mhdem::Progress progress(!o.quiet);
   const auto start = std::chrono::steady_clock::now();
-  mhdem::run_stages(scene, *run.simulation, writer, progress);
+  mhdem::run_stages(scene, *run.simulation, sink, progress, checkpoints);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   writer.set_summary("wall_s", wall);
   writer.finish();
+  // OUT.h5 is complete: the checkpoint of this run is no longer needed.
+  std::error_code ec;
+  std::filesystem::remove(ckpt, ec);
   if (!o.quiet)
     std::fprintf(stderr, "mhdem: wrote %s (%lld steps, %.1f s)\n", out.c_str(),
                  static_cast<long long>(run.simulation->step_count), wall);
@@ -191,9 +240,17 @@ int cmd_bench(const Options& o) {
   omp_set_num_threads(o.threads);
   auto run = mhdem::app::prepare_run(o.target, o.overrides);
   mhdem::Simulation& sim = *run.simulation;
-  const mhdem::Stage& first = run.loaded.scene.stages.front();
+  // Set-up stages that take no steps (activate_bonds) run untimed; the next stage is timed.
+  const std::vector<mhdem::Stage>& stages = run.loaded.scene.stages;
+  std::size_t timed = 0;
+  for (; timed + 1 < stages.size() && stages[timed].kind == mhdem::StageKind::activate_bonds;
+       ++timed)
+    mhdem::protocol::activate_bonds(run.loaded.scene, stages[timed], sim);
+  const mhdem::Stage& first = stages[timed];
   if (first.kind == mhdem::StageKind::move_walls) sim.walls.velocity = first.wall_velocity;
   sim.set_local_damping(first.local_damping);
+  if (first.drainage != mhdem::Stage::Drainage::automatic)
+    sim.set_drained(first.drainage == mhdem::Stage::Drainage::drained);
   sim.step(); // first touch of every array outside the timing
   const auto start = std::chrono::steady_clock::now();
   sim.advance(o.steps);

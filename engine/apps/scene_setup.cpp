@@ -9,6 +9,7 @@
 #include "io/hdf5_reader.hpp"
 #include "io/particle_csv.hpp"
 #include "mhdem/errors.hpp"
+#include "protocol/bond_activation.hpp"
 
 namespace mhdem::app {
 
@@ -33,7 +34,7 @@ InitialParticles obtain_particles(const io::LoadedScene& loaded) {
 
 std::string describe(double v) {
   std::ostringstream o;
-  o.precision(17);
+  o.precision(6);
   o << v;
   return o.str();
 }
@@ -61,13 +62,31 @@ PreparedRun prepare_run(const std::string& scene_path, const std::vector<std::st
   resolve_peak_strengths(run.loaded);
   run.simulation = std::make_unique<Simulation>(scene, run.particles);
   scene.neighbour.skin = run.simulation->skin();
-  if (!scene.time_step.automatic) {
-    // A requested step beyond the stable limit of a single spring (2 sqrt(m/k)) cannot be run.
-    const double limit = 2.0 * run.simulation->characteristic_time();
-    if (scene.time_step.fixed > limit)
-      run.loaded.fail("time_step.value", "at most the stable limit " + describe(limit) + " s",
-                      describe(scene.time_step.fixed));
+  // A bond must stay in the neighbour list (its pair carries the particle part and, once broken,
+  // the mu^b flag): a conflict of two scene values, known once the skin is resolved.
+  for (std::size_t k = 0; k < scene.stages.size(); ++k) {
+    const Stage& st = scene.stages[k];
+    if (st.kind == StageKind::activate_bonds && st.bonding.max_gap >= 0.5 * scene.neighbour.skin)
+      run.loaded.fail("stages." + std::to_string(k) + ".bonding.max_gap",
+                      "a gap below half the neighbour skin (< " +
+                          describe(0.5 * scene.neighbour.skin) +
+                          " m; raise neighbour.skin or lower max_gap)",
+                      describe(st.bonding.max_gap));
   }
+  // A step beyond the stable limit of velocity Verlet, 2 / omega_max of the springs acting now
+  // (protocol::stable_step_limit), cannot be run; bonds are checked again at their activation.
+  const double limit = protocol::stable_step_limit(scene, *run.simulation);
+  if (!scene.time_step.automatic && scene.time_step.fixed > limit)
+    run.loaded.fail("time_step.value",
+                    "<= " + describe(limit) +
+                        " s (the stable limit 2/omega_max of velocity Verlet)",
+                    describe(scene.time_step.fixed));
+  if (scene.time_step.automatic && run.simulation->time_step() > limit)
+    run.loaded.fail("time_step.safety",
+                    "<= " + describe(scene.time_step.safety * limit / run.simulation->time_step()) +
+                        " (the automatic step " + describe(run.simulation->time_step()) +
+                        " s would exceed the stable limit 2/omega_max = " + describe(limit) + " s)",
+                    describe(scene.time_step.safety));
   run.resolved_yaml = io::emit_resolved_yaml(scene);
   return run;
 }

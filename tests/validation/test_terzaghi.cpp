@@ -80,7 +80,7 @@ void run_on(Simulation& sim, const Scene& base, std::vector<Stage> stages) {
   Scene s = base;
   s.stages = std::move(stages);
   test::MemorySink sink;
-  sink.begin("", {}, series_channels());
+  sink.begin("", {}, series_channels(s));
   Progress quiet(false);
   run_stages(s, sim, sink, quiet);
 }

@@ -49,7 +49,7 @@ MemorySink run_on(Simulation& sim, const Scene& base, std::vector<Stage> stages)
   Scene s = base;
   s.stages = std::move(stages);
   MemorySink sink;
-  sink.begin("", {}, series_channels());
+  sink.begin("", {}, series_channels(s));
   Progress quiet(false);
   run_stages(s, sim, sink, quiet);
   return sink;

@@ -3,6 +3,8 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -58,6 +60,37 @@ struct WallSnapshot {
       force{}; // normal force the disks exert on the wall [N], + = pushing outward
 };
 
+// Force chains (record: force_chains): every contact carrying force, disk-disk first, then
+// disk-wall (j = -1 - wall id; xj, yj = the contact point on the wall).
+struct ForceChainSnapshot {
+  std::vector<std::int64_t> i, j;
+  std::vector<double> xi, yi, xj, yj; // [m]
+  std::vector<double> fn, fs;         // [N], fn compression +
+  std::vector<std::int8_t> bonded;
+};
+
+// Contact fabric of one set of disk-disk contacts (physics.md §8).
+struct FabricSet {
+  std::vector<double> counts;       // rose: contacts per bin of theta = atan2(ny, nx) mod pi
+  std::array<double, 4> tensor{};   // F_xx, F_xy, F_yx, F_yy = (1/N) sum n_i n_j
+  double anisotropy = 0.0;          // 2 (F_1 - F_2)
+  double principal_direction = 0.0; // direction of F_1 [rad, in [0, pi)]
+  std::size_t contacts = 0;         // N
+};
+
+struct FabricSnapshot {
+  int bins = 18;
+  FabricSet all, force, bonded;
+};
+
+// Averaged pure rotation rate (record: apr): cells row-major, ix fastest, row 0 at the bottom.
+struct AprSnapshot {
+  int nx = 0, ny = 0;
+  std::vector<double> rate;  // [rad/s], NaN in cells without a contact
+  std::vector<double> count; // contacts per cell
+  std::vector<double> spin;  // [rad/s] area-weighted mean disk spin, NaN without a disk centre
+};
+
 struct Snapshot {
   std::string label; // e.g. "start", "end:compress", "step"
   std::string stage;
@@ -68,6 +101,13 @@ struct Snapshot {
   BondSnapshot bonds;
   FluidSnapshot fluid;
   WallSnapshot walls;
+  // Axial strain (from the last shear stage start) and deviator q [Pa] at that moment (NaN when
+  // not known, e.g. a snapshot built outside the stage runner).
+  double axial_strain = std::numeric_limits<double>::quiet_NaN();
+  double q = std::numeric_limits<double>::quiet_NaN();
+  std::optional<ForceChainSnapshot> force_chains; // record: force_chains
+  std::optional<FabricSnapshot> fabric;           // record: fabric
+  std::optional<AprSnapshot> apr;                 // record: apr
 };
 
 struct Provenance {

@@ -186,11 +186,37 @@ struct Servo {
   double integral_gain = 0.01;
 };
 
+// The micromechanical recorders a scene asks for (outputs.record, docs/output-schema.md): each
+// runs only when listed here.
+struct Recorders {
+  bool force_chains = false; // per-snapshot force-chain lists
+  bool fabric = false;       // contact-normal rose and fabric tensor (series and snapshots)
+  bool apr = false;          // averaged pure rotation rate per cell (snapshots)
+  bool bond_rates = false;   // mean bond strain rates (series) and the shearing summary
+  bool saturation = false;   // S_MH from intact bonds and bond breaks by type (series)
+  bool energy = false;       // cumulative energy terms (series); selects the energy kernels
+  bool any() const { return force_chains || fabric || apr || bond_rates || saturation || energy; }
+};
+
+// A snapshot requested at an axial strain or a simulated time; `text` is the value as written in
+// the scene (the snapshot label is "strain:<text>" / "time:<text>"); empty = formatted from value.
+struct RequestedSnapshot {
+  double value = 0.0;
+  std::string text;
+};
+
 struct Outputs {
   std::int64_t series_every = 100; // steps between series rows
   std::int64_t snapshot_every = 0; // steps between snapshots; 0 = none periodic
+  std::int64_t checkpoint_every = 0; // steps between checkpoints (mhdem run); 0 = none
   bool snapshot_at_stage_end = true;
   bool snapshot_at_start = true;
+  bool moments = true; // named snapshots O, A, B, C, D in cyclic stages
+  std::vector<RequestedSnapshot> snapshot_at_strains; // axial strain from the shear stage start
+  std::vector<RequestedSnapshot> snapshot_at_times;   // simulated time [s]
+  Recorders record;
+  int fabric_bins = 18;                 // rose bins over [0, pi)
+  std::array<int, 2> apr_cells{15, 30}; // [nx, ny] when there is no fluid grid
 };
 
 struct Scene {

@@ -3,6 +3,7 @@
 // disks for good: it is created by the activate_bonds stage, never re-formed, and removed (with a
 // log entry) when it breaks. Independent of the neighbour list, so bonds survive its rebuilds.
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -66,6 +67,8 @@ public:
   std::vector<double> normal_force; // bond part F_n^b, compression + [N]
   std::vector<double> normal_strain_rate, shear_strain_rate;
   std::vector<BondBreak> broke; // set by the force pass in the step a bond breaks
+  // Energy kernels only: the dashpot parts the bond pass adds while the disks are apart.
+  std::vector<double> fn_damp, fs_damp, m_damp;
 
   // Per particle, the bonds that touch it (CSR, entries bond*2 + side), as ContactStore.
   std::vector<std::int32_t> bonds_of_particle_offset, bonds_of_particle;

@@ -31,6 +31,7 @@ void ContactStore::rebuild(std::vector<std::int32_t> new_i, std::vector<std::int
   i = std::move(new_i);
   j = std::move(new_j);
   history = std::move(h);
+  constants.clear();
   for (auto* v :
        {&force_x, &force_y, &torque_i, &torque_j, &normal_force, &shear_force_total, &moment_total})
     v->assign(n, 0.0);

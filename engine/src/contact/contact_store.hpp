@@ -7,6 +7,18 @@
 
 namespace mhdem::contact {
 
+// Per-step energy bookkeeping of the force pass (only with `record: [energy]`, see
+// Simulation::account_energy): the dashpot parts of the force, and the energy released this step
+// by the Coulomb and rolling limits (and by springs reset when a contact opens) and by the normal
+// hysteresis. Written, not accumulated, by the kernel at the slot of each pair or wall contact.
+struct ContactWork {
+  std::vector<double> fn_damp, fs_damp, m_damp; // [N], [N], [N*m]
+  std::vector<double> slip, hysteresis;         // [J] this step
+  void resize(std::size_t n) {
+    for (auto* v : {&fn_damp, &fs_damp, &m_damp, &slip, &hysteresis}) v->resize(n);
+  }
+};
+
 struct PairHistory {
   std::vector<double> shear_force;    // F_s^p spring part [N]
   std::vector<double> rolling_moment; // M^p spring part [N*m]
@@ -27,6 +39,19 @@ public:
   std::vector<double> normal_force;       // total, compression + [N]
   std::vector<double> shear_force_total;  // spring + dashpot [N]
   std::vector<double> moment_total;       // rolling spring + dashpot [N*m]
+  ContactWork work;                       // energy kernels only
+
+  // Per pair, constants of the force law that depend only on the two disks and the contact
+  // parameters (filled by contact::prepare_pair_constants after a rebuild; cleared by rebuild).
+  // While empty, or where the radii they were made for differ from the pair's (a store restored
+  // field by field), the kernels compute them on the fly, with the same expressions and results.
+  struct Constants {
+    double ri, rj;     // the radii they were made for (masses follow from them)
+    double rbar;       // common radius R̄
+    double km;         // rolling stiffness K_m
+    double cn, cs, cm; // normal, shear and rolling dashpot coefficients
+  };
+  std::vector<Constants> constants;
 
   // Per particle, the pairs that touch it (CSR): entries encode pair*2 + (0 for i side, 1 for j).
   std::vector<std::int32_t> pairs_of_particle_offset, pairs_of_particle;
@@ -51,6 +76,7 @@ struct WallContacts {
   std::vector<double> shear_force;
   std::vector<double> normal_force; // total, written every step
   std::vector<double> shear_force_total;
+  ContactWork work; // energy kernels only
 
   void rebuild(std::vector<std::int32_t> new_particles);
 };

@@ -39,6 +39,20 @@ inline bool rolling_moment(double& moment, double rotation_increment, double km,
   return false;
 }
 
+// Work dissipated in one step by a limit that clamps an incremental spring (Coulomb slider,
+// rolling limit): the mean force (old + clamped)/2 times the slip (trial - clamped)/k. Zero when
+// the limit did not act (clamped = trial) or the limit is zero (old = clamped = 0).
+inline double slip_work(double old, double trial, double clamped, double stiffness) {
+  return 0.5 * (old + clamped) * (trial - clamped) / stiffness;
+}
+
+// §2.1 energy lost when a Walton–Braun contact is loaded beyond its largest overlap: loading
+// along K_n stores K_n^2/K_un of the work, so (1 - K_n/K_un) K_n (d^2 - d_max^2)/2 is lost.
+inline double hysteresis_loss(double delta_max_before, double overlap, double kn, double kun) {
+  if (overlap <= delta_max_before) return 0.0;
+  return 0.5 * kn * (1.0 - kn / kun) * (overlap * overlap - delta_max_before * delta_max_before);
+}
+
 inline double common_radius(double ri, double rj) {
   return 2.0 * ri * rj / (ri + rj);
 }

@@ -11,6 +11,10 @@
 #include "core/particle_set.hpp"
 #include "core/walls.hpp"
 
+namespace mhdem {
+struct CheckpointAccess; // sim/checkpoint_state.hpp: saves and restores the private state
+}
+
 namespace mhdem::fluid {
 
 class BoundaryPressure {
@@ -51,6 +55,7 @@ public:
   const std::vector<double>& tributary_length(int wall) const { return chains_[wall].length; }
 
 private:
+  friend struct ::mhdem::CheckpointAccess;
   struct Chain {
     std::vector<std::int32_t> particle; // sorted along the wall
     std::vector<double> length;         // tributary length [m]

@@ -14,6 +14,10 @@
 #include "material/seawater_eos.hpp"
 #include "mhdem/fluid_parameters.hpp"
 
+namespace mhdem {
+struct CheckpointAccess; // sim/checkpoint_state.hpp: saves and restores the private state
+}
+
 namespace mhdem::fluid {
 
 // The disks as the fluid sees them (SoA, one entry per disk) [m, m/s].
@@ -65,6 +69,7 @@ public:
   int last_newton_iterations() const { return newton_iterations_; }
 
 private:
+  friend struct ::mhdem::CheckpointAccess;
   // A face of the MAC grid; `lo`/`hi` are the cells below/above it along its axis, -1 beyond a
   // side. Faces on a no-flow side carry no relative flux and are `active = false`.
   struct Face {

@@ -5,6 +5,10 @@
 
 #include "material/seawater_eos.hpp"
 
+namespace mhdem {
+struct CheckpointAccess; // sim/checkpoint_state.hpp: saves and restores the private state
+}
+
 namespace mhdem::fluid {
 
 class LumpedUndrained {
@@ -21,6 +25,7 @@ public:
   double bulk_modulus() const { return eos_.bulk_modulus(pressure_); }
 
 private:
+  friend struct ::mhdem::CheckpointAccess;
   material::SeawaterEos eos_;
   bool drained_ = true;
   double drained_pressure_ = 0.0;

@@ -262,6 +262,24 @@ public:
     }
   }
 
+  // A scalar float64 dataset.
+  double scalar(const std::string& where) const {
+    const std::string expected = "a scalar float64 dataset";
+    H5::DataSet ds = dataset(where);
+    try {
+      const H5T_class_t c = ds.getTypeClass();
+      if (c != H5T_FLOAT) fail(where, expected, type_class_name(c) + " dataset");
+      const H5::DataSpace space = ds.getSpace();
+      if (space.getSimpleExtentNpoints() != 1)
+        fail(where, expected, std::to_string(space.getSimpleExtentNpoints()) + " values");
+      double v = 0.0;
+      ds.read(&v, H5::PredType::NATIVE_DOUBLE);
+      return v;
+    } catch (const H5::Exception& e) {
+      hdf5_failure(where, e);
+    }
+  }
+
   // A 2-D float64 dataset of shape (ny, nx), returned row-major (x index fastest).
   std::vector<double> grid(const std::string& where, hsize_t ny, hsize_t nx,
                            const std::string& reference) const {
@@ -494,6 +512,67 @@ Snapshot read_snapshot(const std::string& path, int index) {
     const auto rows = static_cast<hsize_t>(ny), columns = static_cast<hsize_t>(nx);
     fl.pressure = f.grid(fw + "/pressure", rows, columns, reference);
     fl.porosity = f.grid(fw + "/porosity", rows, columns, reference);
+  }
+
+  // Recorder groups (outputs.record) and the strain/q attributes, when present.
+  if (g.attrExists("axial_strain")) s.axial_strain = f.double_attribute(g, where, "axial_strain");
+  if (g.attrExists("q")) s.q = f.double_attribute(g, where, "q");
+  if (f.has(where + "/force_chains")) {
+    const std::string fw = where + "/force_chains/";
+    f.group(where + "/force_chains");
+    ForceChainSnapshot& fc = s.force_chains.emplace();
+    fc.i = f.array<std::int64_t>(fw + "i");
+    const std::size_t n = fc.i.size();
+    fc.j = f.array<std::int64_t>(fw + "j");
+    expect_length(f, fw + "j", fc.j, n, fw + "i");
+    for (auto [name, v] : {std::pair{"xi", &fc.xi},
+                           {"yi", &fc.yi},
+                           {"xj", &fc.xj},
+                           {"yj", &fc.yj},
+                           {"fn", &fc.fn},
+                           {"fs", &fc.fs}}) {
+      *v = f.array<double>(fw + name);
+      expect_length(f, fw + name, *v, n, fw + "i");
+    }
+    fc.bonded = f.array<std::int8_t>(fw + "bonded");
+    expect_length(f, fw + "bonded", fc.bonded, n, fw + "i");
+  }
+  if (f.has(where + "/fabric")) {
+    const std::string fw = where + "/fabric";
+    const H5::Group fg = f.group(fw);
+    FabricSnapshot& fab = s.fabric.emplace();
+    const std::int64_t bins = f.int_attribute(fg, fw, "bins");
+    if (bins < 1 || bins > 1000000) f.fail(fw + "@bins", "a bin count >= 1", std::to_string(bins));
+    fab.bins = static_cast<int>(bins);
+    for (auto [name, set] :
+         {std::pair{"all", &fab.all}, {"force", &fab.force}, {"bonded", &fab.bonded}}) {
+      const std::string sw = cat(fw, "/", name, "/");
+      set->counts = f.array<double>(sw + "counts");
+      expect_length(f, sw + "counts", set->counts, static_cast<std::size_t>(bins), fw + "@bins");
+      const std::vector<double> t = f.grid(sw + "tensor", 2, 2, "a 2 x 2 tensor");
+      std::copy(t.begin(), t.end(), set->tensor.begin());
+      set->anisotropy = f.scalar(sw + "anisotropy");
+      set->principal_direction = f.scalar(sw + "principal_direction");
+      double total = 0.0;
+      for (double c : set->counts) total += c;
+      set->contacts = static_cast<std::size_t>(total);
+    }
+  }
+  if (f.has(where + "/apr")) {
+    const std::string aw = where + "/apr";
+    const H5::Group ag = f.group(aw);
+    AprSnapshot& a = s.apr.emplace();
+    const std::int64_t nx = f.int_attribute(ag, aw, "nx"), ny = f.int_attribute(ag, aw, "ny");
+    for (const auto& [name, n] : {std::pair{"@nx", nx}, {"@ny", ny}})
+      if (n < 1 || n > (std::int64_t{1} << 20))
+        f.fail(aw + name, "a cell count >= 1", std::to_string(n));
+    a.nx = static_cast<int>(nx);
+    a.ny = static_cast<int>(ny);
+    const std::string reference = aw + "@ny, @nx";
+    const auto rows = static_cast<hsize_t>(ny), columns = static_cast<hsize_t>(nx);
+    a.rate = f.grid(aw + "/rate", rows, columns, reference);
+    a.count = f.grid(aw + "/count", rows, columns, reference);
+    a.spin = f.grid(aw + "/spin", rows, columns, reference);
   }
 
   const std::string ww = where + "/walls/";

@@ -268,6 +268,43 @@ struct Hdf5Writer::Impl {
     check(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), what);
     write_string_attribute(ds.get(), "unit", unit, dataset);
   }
+  // A scalar float64 dataset with its unit.
+  void write_scalar(hid_t group, const char* name, double v, const char* unit,
+                    const std::string& where) {
+    const std::string dataset = where + "/" + name;
+    const std::string what = "writing " + dataset;
+    Handle space = scalar_space(what);
+    Handle ds(check(H5Dcreate2(group, name, H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT,
+                               H5P_DEFAULT),
+                    what),
+              H5Dclose);
+    check(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &v), what);
+    write_string_attribute(ds.get(), "unit", unit, dataset);
+  }
+  // A small contiguous 2-D float64 dataset (rows x columns) with its unit.
+  void write_small_matrix(hid_t group, const char* name, const double* v, hsize_t rows,
+                          hsize_t columns, const char* unit, const std::string& where) {
+    const std::string dataset = where + "/" + name;
+    const std::string what = "writing " + dataset;
+    const std::array<hsize_t, 2> dims = {rows, columns};
+    Handle space(check(H5Screate_simple(2, dims.data(), nullptr), what), H5Sclose);
+    Handle ds(check(H5Dcreate2(group, name, H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT,
+                               H5P_DEFAULT),
+                    what),
+              H5Dclose);
+    check(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v), what);
+    write_string_attribute(ds.get(), "unit", unit, dataset);
+  }
+  void write_fabric_set(hid_t parent, const char* name, const FabricSet& f,
+                        const std::string& where) {
+    const std::string w = where + "/" + name;
+    Handle g = create_group(parent, name, w);
+    write_doubles(g.get(), "counts", f.counts, "1", w);
+    write_small_matrix(g.get(), "tensor", f.tensor.data(), 2, 2, "1", w);
+    write_scalar(g.get(), "anisotropy", f.anisotropy, "1", w);
+    write_scalar(g.get(), "principal_direction", f.principal_direction, "rad", w);
+  }
+
   void write_walls(hid_t group, const char* name, const std::array<double, kWallCount>& v,
                    const char* unit, const std::string& where) {
     Handle ds = write_array(group, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, v.data(), v.size(),
@@ -572,6 +609,40 @@ void Hdf5Writer::write_snapshot(const Snapshot& s) {
       "fluid.nx x fluid.ny = " + std::to_string(fl.nx) + " x " + std::to_string(fl.ny);
   expect_size(fl.pressure.size(), cells, "fluid.pressure", grid);
   expect_size(fl.porosity.size(), cells, "fluid.porosity", grid);
+  if (s.force_chains) {
+    const ForceChainSnapshot& f = *s.force_chains;
+    const std::size_t n = f.i.size();
+    expect_size(f.j.size(), n, "force_chains.j", "force_chains.i");
+    expect_size(f.xi.size(), n, "force_chains.xi", "force_chains.i");
+    expect_size(f.yi.size(), n, "force_chains.yi", "force_chains.i");
+    expect_size(f.xj.size(), n, "force_chains.xj", "force_chains.i");
+    expect_size(f.yj.size(), n, "force_chains.yj", "force_chains.i");
+    expect_size(f.fn.size(), n, "force_chains.fn", "force_chains.i");
+    expect_size(f.fs.size(), n, "force_chains.fs", "force_chains.i");
+    expect_size(f.bonded.size(), n, "force_chains.bonded", "force_chains.i");
+  }
+  if (s.fabric) {
+    const FabricSnapshot& f = *s.fabric;
+    if (f.bins < 1)
+      w.misuse(group + " (" + s.label + "): fabric.bins: expected a bin count >= 1, got " +
+               std::to_string(f.bins));
+    const auto bins = static_cast<std::size_t>(f.bins);
+    expect_size(f.all.counts.size(), bins, "fabric.all.counts", "fabric.bins");
+    expect_size(f.force.counts.size(), bins, "fabric.force.counts", "fabric.bins");
+    expect_size(f.bonded.counts.size(), bins, "fabric.bonded.counts", "fabric.bins");
+  }
+  if (s.apr) {
+    const AprSnapshot& a = *s.apr;
+    if (a.nx < 1 || a.ny < 1)
+      w.misuse(group + " (" + s.label + "): apr.nx, apr.ny: expected cell counts >= 1, got " +
+               std::to_string(a.nx) + " x " + std::to_string(a.ny));
+    const std::size_t n = static_cast<std::size_t>(a.nx) * static_cast<std::size_t>(a.ny);
+    const std::string ref =
+        "apr.nx x apr.ny = " + std::to_string(a.nx) + " x " + std::to_string(a.ny);
+    expect_size(a.rate.size(), n, "apr.rate", ref);
+    expect_size(a.count.size(), n, "apr.count", ref);
+    expect_size(a.spin.size(), n, "apr.spin", ref);
+  }
 
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   try {
@@ -581,6 +652,9 @@ void Hdf5Writer::write_snapshot(const Snapshot& s) {
     w.write_string_attribute(g.get(), "stage", s.stage, group);
     w.write_scalar_attribute(g.get(), "time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &s.time, group);
     w.write_scalar_attribute(g.get(), "step", H5T_STD_I64LE, H5T_NATIVE_INT64, &s.step, group);
+    w.write_scalar_attribute(g.get(), "axial_strain", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
+                             &s.axial_strain, group);
+    w.write_scalar_attribute(g.get(), "q", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &s.q, group);
 
     {
       const std::string where = group + "/particles";
@@ -636,6 +710,43 @@ void Hdf5Writer::write_snapshot(const Snapshot& s) {
       const auto rows = static_cast<hsize_t>(fl.ny), columns = static_cast<hsize_t>(fl.nx);
       w.write_grid(fg.get(), "pressure", fl.pressure, rows, columns, "Pa", where);
       w.write_grid(fg.get(), "porosity", fl.porosity, rows, columns, "1", where);
+    }
+    if (s.force_chains) {
+      const ForceChainSnapshot& f = *s.force_chains;
+      const std::string where = group + "/force_chains";
+      Handle fg = w.create_group(g.get(), "force_chains", where);
+      const hid_t id = fg.get();
+      w.write_int64s(id, "i", f.i, "1", where);
+      w.write_int64s(id, "j", f.j, "1", where);
+      w.write_doubles(id, "xi", f.xi, "m", where);
+      w.write_doubles(id, "yi", f.yi, "m", where);
+      w.write_doubles(id, "xj", f.xj, "m", where);
+      w.write_doubles(id, "yj", f.yj, "m", where);
+      w.write_doubles(id, "fn", f.fn, "N", where);
+      w.write_doubles(id, "fs", f.fs, "N", where);
+      w.write_int8s(id, "bonded", f.bonded, "1", where);
+    }
+    if (s.fabric) {
+      const FabricSnapshot& f = *s.fabric;
+      const std::string where = group + "/fabric";
+      Handle fg = w.create_group(g.get(), "fabric", where);
+      const std::int64_t bins = f.bins;
+      w.write_scalar_attribute(fg.get(), "bins", H5T_STD_I64LE, H5T_NATIVE_INT64, &bins, where);
+      w.write_fabric_set(fg.get(), "all", f.all, where);
+      w.write_fabric_set(fg.get(), "force", f.force, where);
+      w.write_fabric_set(fg.get(), "bonded", f.bonded, where);
+    }
+    if (s.apr) {
+      const AprSnapshot& a = *s.apr;
+      const std::string where = group + "/apr";
+      Handle ag = w.create_group(g.get(), "apr", where);
+      const std::int64_t nx = a.nx, ny = a.ny;
+      w.write_scalar_attribute(ag.get(), "nx", H5T_STD_I64LE, H5T_NATIVE_INT64, &nx, where);
+      w.write_scalar_attribute(ag.get(), "ny", H5T_STD_I64LE, H5T_NATIVE_INT64, &ny, where);
+      const auto rows = static_cast<hsize_t>(a.ny), columns = static_cast<hsize_t>(a.nx);
+      w.write_grid(ag.get(), "rate", a.rate, rows, columns, "rad/s", where);
+      w.write_grid(ag.get(), "count", a.count, rows, columns, "1", where);
+      w.write_grid(ag.get(), "spin", a.spin, rows, columns, "rad/s", where);
     }
     {
       const std::string where = group + "/walls";

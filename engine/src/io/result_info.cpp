@@ -266,10 +266,10 @@ std::string describe_result(const std::string& path) {
     t.add({"command line:", text_or_dash(f.text(g, w, "command_line"))});
     t.print(out, "", 1);
   }
+  std::vector<std::string> channels;
   {
     const H5::Group g = f.group("/series");
-    const std::vector<std::string> channels =
-        f.names(g, "/series", g.getNumObjs(), H5Lget_name_by_idx);
+    channels = f.names(g, "/series", g.getNumObjs(), H5Lget_name_by_idx);
     Table t;
     std::vector<hsize_t> lengths;
     for (const std::string& ch : channels) {
@@ -294,6 +294,9 @@ std::string describe_result(const std::string& path) {
     out << '\n';
     t.print(out, "  ");
   }
+  // Recorder groups per snapshot (outputs.record), counted for the recorders summary.
+  int with_chains = 0, with_fabric = 0, with_apr = 0;
+  std::vector<std::string> moments;
   {
     out << "\nsnapshots: " << snapshots << '\n';
     Table t;
@@ -314,9 +317,56 @@ std::string describe_result(const std::string& path) {
         const H5::Group fg = f.group(fw);
         row.push_back(cat("fluid ", f.value(fg, fw, "nx"), " x ", f.value(fg, fw, "ny"), " cells"));
       }
+      if (f.has(w + "/force_chains")) {
+        ++with_chains;
+        row.push_back(std::to_string(f.length(w + "/force_chains/i")) + " force chains");
+      }
+      if (f.has(w + "/fabric")) {
+        ++with_fabric;
+        const H5::Group fg = f.group(w + "/fabric");
+        row.push_back(cat("fabric ", f.value(fg, w + "/fabric", "bins"), " bins"));
+      }
+      if (f.has(w + "/apr")) {
+        ++with_apr;
+        const std::string aw = w + "/apr";
+        const H5::Group ag = f.group(aw);
+        row.push_back(cat("apr ", f.value(ag, aw, "nx"), " x ", f.value(ag, aw, "ny"), " cells"));
+      }
+      const std::string label = f.text(g, w, "label");
+      const std::string head = label.substr(0, label.find('@'));
+      if (head == "O" || head == "A" || head == "B" || head == "C" || head == "D" ||
+          label.rfind("strain:", 0) == 0 || label.rfind("time:", 0) == 0)
+        moments.push_back(label);
       t.add(std::move(row));
     }
     t.print(out, "  ");
+  }
+  {
+    // Which recorders (outputs.record) the file holds: their series channels and snapshot groups.
+    const auto has_channel = [&](const char* name) {
+      return std::find(channels.begin(), channels.end(), name) != channels.end();
+    };
+    std::vector<std::string> found;
+    const auto snaps = [](int n) {
+      return cat(std::to_string(n), n == 1 ? " snapshot" : " snapshots");
+    };
+    if (with_chains > 0) found.push_back(cat("force_chains (", snaps(with_chains), ")"));
+    if (with_fabric > 0 || has_channel("fabric_anisotropy"))
+      found.push_back(cat("fabric (", snaps(with_fabric),
+                          has_channel("fabric_anisotropy") ? ", series fabric_*)" : ")"));
+    if (with_apr > 0) found.push_back(cat("apr (", snaps(with_apr), ")"));
+    if (has_channel("bond_normal_strain_rate"))
+      found.push_back("bond_rates (series bond_*_strain_rate)");
+    if (has_channel("saturation_mh")) found.push_back("saturation (series saturation_mh, bonds*)");
+    if (has_channel("energy_dashpot_normal")) found.push_back("energy (series energy_*, *_work)");
+    out << "\nrecorders: " << (found.empty() ? std::string("none") : std::string());
+    for (std::size_t k = 0; k < found.size(); ++k) out << (k ? ", " : "") << found[k];
+    out << '\n';
+    if (!moments.empty()) {
+      out << "named snapshots:";
+      for (const std::string& m : moments) out << ' ' << m;
+      out << '\n';
+    }
   }
   {
     const std::vector<std::string> tables = table_names(path);

@@ -553,6 +553,9 @@ private:
   Stage stage(const Field& f, std::size_t index);
   StageKind stage_kind(const Field& f) const;
   void outputs(const Field& f);
+  void record(const Field& f);
+  std::vector<RequestedSnapshot> requested_values(const Field& f, const std::string& what,
+                                                  bool non_negative_only);
   void ucm_box(const MapView& particles);
   void check_fit(const MapView& particles, bool ucm) const;
   std::string existing_file(const Field& file, const std::string& scene_path) const;
@@ -661,6 +664,16 @@ void Converter::convert(const YAML::Node& root) {
   if (s.particles.kind == ParticleSourceKind::generate) check_fit(*particles_view_, ucm);
   if (std::isnan(s.neighbour.skin) && s.particles.kind == ParticleSourceKind::generate)
     s.neighbour.skin = 0.2 * s.particles.d_min;
+  // A bond must stay in the neighbour list: max_gap below half the skin (when the skin is known
+  // here; otherwise app::prepare_run checks it once the disks are read).
+  if (!std::isnan(s.neighbour.skin))
+    for (std::size_t k = 0; k < s.stages.size(); ++k)
+      if (s.stages[k].kind == StageKind::activate_bonds &&
+          s.stages[k].bonding.max_gap >= 0.5 * s.neighbour.skin)
+        fail("stages." + std::to_string(k) + ".bonding.max_gap",
+             "a gap below half the neighbour skin (< " + format_double(0.5 * s.neighbour.skin) +
+                 " m; raise neighbour.skin or lower max_gap)",
+             format_double(s.stages[k].bonding.max_gap));
 }
 
 void Converter::materials(const Field& f) {
@@ -1385,18 +1398,94 @@ Stage Converter::stage(const Field& f, std::size_t index) {
   return st;
 }
 
+// A list of numbers (each also kept as written, for snapshot labels).
+std::vector<RequestedSnapshot> Converter::requested_values(const Field& f, const std::string& what,
+                                                           bool non_negative_only) {
+  if (!f.node.IsSequence()) fail(f.path, "a list of numbers (" + what + ")", describe(f.node));
+  std::vector<RequestedSnapshot> out;
+  for (std::size_t i = 0; i < f.node.size(); ++i) {
+    const Field item{f.node[i], join_path(f.path, std::to_string(i))};
+    note(item.path, item.node);
+    RequestedSnapshot r;
+    r.value = non_negative_only
+                  ? number_if(item, "a number >= 0 (" + what + ")", non_negative)
+                  : number_if(item, "a number (" + what + ")", [](double) { return true; });
+    r.text = item.node.Scalar();
+    for (const auto& e : out)
+      if (e.value == r.value) fail(item.path, "each value once", printable(r.text) + " again");
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+void Converter::record(const Field& f) {
+  Recorders& r = out_.scene.outputs.record;
+  if (!f.node.IsSequence()) fail(f.path, "a list of recorder names", describe(f.node));
+  std::vector<std::string> seen;
+  for (std::size_t i = 0; i < f.node.size(); ++i) {
+    const Field item{f.node[i], join_path(f.path, std::to_string(i))};
+    note(item.path, item.node);
+    const std::string name =
+        choice(item, {"force_chains", "fabric", "apr", "bond_rates", "saturation", "energy"});
+    if (std::find(seen.begin(), seen.end(), name) != seen.end())
+      fail(item.path, "each recorder listed once", in_quotes(name) + " again");
+    seen.push_back(name);
+    if ((name == "bond_rates" || name == "saturation") && !out_.scene.effects.bonds)
+      fail(item.path, in_quotes(name) + " only with the bonds effect (effects: [..., bonds])",
+           "no bonds effect");
+    if (name == "force_chains") r.force_chains = true;
+    if (name == "fabric") r.fabric = true;
+    if (name == "apr") r.apr = true;
+    if (name == "bond_rates") r.bond_rates = true;
+    if (name == "saturation") r.saturation = true;
+    if (name == "energy") r.energy = true;
+  }
+}
+
 void Converter::outputs(const Field& f) {
   Outputs& o = out_.scene.outputs;
   const MapView m(*this, f,
-                  {"series_every", "snapshot_every", "snapshot_at_stage_end", "snapshot_at_start"});
+                  {"series_every", "snapshot_every", "snapshot_at_stage_end", "snapshot_at_start",
+                   "moments", "snapshot_at_strains", "snapshot_at_times", "record", "fabric", "apr",
+                   "checkpoint_every"});
   if (auto x = m.get("series_every"))
     o.series_every = integer_if<std::int64_t>(*x, "an integer > 0 [steps]",
                                               [](std::int64_t v) { return v > 0; });
   if (auto x = m.get("snapshot_every"))
     o.snapshot_every = integer_if<std::int64_t>(*x, "an integer >= 0 [steps] (0 = none)",
                                                 [](std::int64_t v) { return v >= 0; });
+  if (auto x = m.get("checkpoint_every"))
+    o.checkpoint_every = integer_if<std::int64_t>(*x, "an integer >= 0 [steps] (0 = none)",
+                                                  [](std::int64_t v) { return v >= 0; });
   if (auto x = m.get("snapshot_at_stage_end")) o.snapshot_at_stage_end = boolean(*x);
   if (auto x = m.get("snapshot_at_start")) o.snapshot_at_start = boolean(*x);
+  if (auto x = m.get("moments")) o.moments = boolean(*x);
+  if (auto x = m.get("snapshot_at_strains"))
+    o.snapshot_at_strains = requested_values(*x, "axial strain from the shear stage start", false);
+  if (auto x = m.get("snapshot_at_times"))
+    o.snapshot_at_times = requested_values(*x, "simulated time [s]", true);
+  if (auto x = m.get("record")) record(*x);
+  if (auto x = m.get("fabric")) {
+    const MapView fm(*this, *x, {"bins"});
+    if (auto b = fm.get("bins"))
+      o.fabric_bins = static_cast<int>(
+          integer_if<std::int64_t>(*b, "an integer in [1, 3600] (rose bins over 180 degrees)",
+                                   [](std::int64_t v) { return v >= 1 && v <= 3600; }));
+  }
+  if (auto x = m.get("apr")) {
+    const MapView am(*this, *x, {"cells"});
+    if (auto c = am.get("cells")) {
+      const std::string what = "a list [nx, ny] of two integers in [1, " +
+                               std::to_string(kMaxGridCells) + "] (APR cells)";
+      if (!c->node.IsSequence() || c->node.size() != 2) fail(c->path, what, describe(c->node));
+      const auto ok = [](std::int64_t n) { return n >= 1 && n <= kMaxGridCells; };
+      for (std::size_t k = 0; k < 2; ++k) {
+        const Field item{c->node[k], join_path(c->path, std::to_string(k))};
+        note(item.path, item.node);
+        o.apr_cells[k] = static_cast<int>(integer_if<std::int64_t>(item, what, ok));
+      }
+    }
+  }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1731,9 +1820,36 @@ std::string emit_resolved_yaml(const Scene& s) {
   e << Key << "outputs" << Value << BeginMap;
   emit_integer(e, "series_every", s.outputs.series_every);
   emit_integer(e, "snapshot_every", s.outputs.snapshot_every);
+  if (s.outputs.checkpoint_every > 0) // absent = 0: results do not depend on it
+    emit_integer(e, "checkpoint_every", s.outputs.checkpoint_every);
   e << Key << "snapshot_at_stage_end" << Value
     << (s.outputs.snapshot_at_stage_end ? "true" : "false");
   e << Key << "snapshot_at_start" << Value << (s.outputs.snapshot_at_start ? "true" : "false");
+  e << Key << "moments" << Value << (s.outputs.moments ? "true" : "false");
+  for (const auto& [key, list] : {std::pair{"snapshot_at_strains", &s.outputs.snapshot_at_strains},
+                                  std::pair{"snapshot_at_times", &s.outputs.snapshot_at_times}}) {
+    e << Key << key << Value << YAML::Flow << YAML::BeginSeq;
+    for (const RequestedSnapshot& r : *list)
+      e << (r.text.empty() ? format_double(r.value) : r.text);
+    e << YAML::EndSeq;
+  }
+  const Recorders& r = s.outputs.record;
+  e << Key << "record" << Value << YAML::Flow << YAML::BeginSeq;
+  if (r.force_chains) e << "force_chains";
+  if (r.fabric) e << "fabric";
+  if (r.apr) e << "apr";
+  if (r.bond_rates) e << "bond_rates";
+  if (r.saturation) e << "saturation";
+  if (r.energy) e << "energy";
+  e << YAML::EndSeq;
+  e << Key << "fabric" << Value << YAML::Flow << BeginMap;
+  emit_integer(e, "bins", s.outputs.fabric_bins);
+  e << EndMap;
+  e << Key << "apr" << Value << YAML::Flow << BeginMap;
+  e << Key << "cells" << Value << YAML::Flow << YAML::BeginSeq
+    << std::to_string(s.outputs.apr_cells[0]) << std::to_string(s.outputs.apr_cells[1])
+    << YAML::EndSeq;
+  e << EndMap;
   e << EndMap;
 
   e << EndMap;

@@ -4,26 +4,40 @@ namespace mhdem::scene {
 
 namespace {
 
-template <bool Rolling, bool Damping> PairKernel pick_pair_kernel(bool bonds) {
-  return bonds ? &contact::pair_forces<Rolling, Damping, true>
-               : &contact::pair_forces<Rolling, Damping, false>;
+template <bool Rolling, bool Damping, bool Energy> PairKernel pick_pair_kernel(bool bonds) {
+  return bonds ? &contact::pair_forces<Rolling, Damping, true, Energy>
+               : &contact::pair_forces<Rolling, Damping, false, Energy>;
+}
+
+template <bool Energy> PairKernel pick_pair_kernel(bool rolling, bool damping, bool bonds) {
+  if (rolling)
+    return damping ? pick_pair_kernel<true, true, Energy>(bonds)
+                   : pick_pair_kernel<true, false, Energy>(bonds);
+  return damping ? pick_pair_kernel<false, true, Energy>(bonds)
+                 : pick_pair_kernel<false, false, Energy>(bonds);
+}
+
+template <bool Energy> void pick_kernels(StepPipeline& p, bool rolling, bool damping, bool bonds) {
+  p.pair_kernel = pick_pair_kernel<Energy>(rolling, damping, bonds);
+  if (bonds)
+    p.bond_kernel =
+        damping ? &contact::bond_forces<true, Energy> : &contact::bond_forces<false, Energy>;
+  p.wall_kernel =
+      damping ? &contact::wall_forces<true, Energy> : &contact::wall_forces<false, Energy>;
 }
 
 } // namespace
 
-StepPipeline build_pipeline(const Effects& effects) {
+StepPipeline build_pipeline(const Effects& effects, bool energy) {
   StepPipeline p;
   const bool rolling = effects.rolling_resistance, damping = effects.viscous_damping;
   const bool bonds = effects.bonds;
-  if (rolling)
-    p.pair_kernel =
-        damping ? pick_pair_kernel<true, true>(bonds) : pick_pair_kernel<true, false>(bonds);
+  if (energy)
+    pick_kernels<true>(p, rolling, damping, bonds);
   else
-    p.pair_kernel =
-        damping ? pick_pair_kernel<false, true>(bonds) : pick_pair_kernel<false, false>(bonds);
-  if (bonds) p.bond_kernel = damping ? &contact::bond_forces<true> : &contact::bond_forces<false>;
+    pick_kernels<false>(p, rolling, damping, bonds);
   p.gather_kernel = bonds ? &contact::gather_forces<true> : &contact::gather_forces<false>;
-  p.wall_kernel = damping ? &contact::wall_forces<true> : &contact::wall_forces<false>;
+  p.energy = energy;
 
   p.passes = {"integrate_first_half", "neighbour_update", "contact_forces"};
   if (rolling) p.passes.push_back("rolling_resistance");
@@ -34,6 +48,7 @@ StepPipeline build_pipeline(const Effects& effects) {
   if (effects.gravity) p.passes.push_back("gravity");
   if (effects.pore_fluid) p.passes.push_back("pore_fluid");
   p.passes.push_back("integrate_second_half");
+  if (energy) p.passes.push_back("energy_accounting");
   return p;
 }
 

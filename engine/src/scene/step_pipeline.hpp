@@ -25,8 +25,10 @@ struct StepPipeline {
   BondKernel bond_kernel = nullptr; // nullptr unless the scene declares `bonds`
   GatherKernel gather_kernel = nullptr;
   WallKernel wall_kernel = nullptr;
+  bool energy = false; // the kernels write ContactWork; Simulation accounts it after each step
 };
 
-StepPipeline build_pipeline(const Effects& effects);
+// `energy` (record: [energy]) selects the kernels that also write the per-contact work terms.
+StepPipeline build_pipeline(const Effects& effects, bool energy = false);
 
 } // namespace mhdem::scene

@@ -18,6 +18,8 @@
 
 namespace mhdem {
 
+struct CheckpointAccess; // sim/checkpoint_state.hpp
+
 class PoreFluidCoupling {
 public:
   PoreFluidCoupling(const Scene& scene, const ParticleSet& particles, const Walls& walls,
@@ -55,6 +57,7 @@ public:
   const fluid::BoundaryPressure& boundary() const { return boundary_; }
 
 private:
+  friend struct CheckpointAccess;
   FluidMode mode_;
   BoundaryPressureMode boundary_mode_;
   std::array<SideCondition, kWallCount> sides_{}; // grid mode

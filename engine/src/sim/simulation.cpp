@@ -38,7 +38,7 @@ Simulation::Simulation(const Scene& scene, const InitialParticles& init)
     , rolling_(scene.effects.rolling_resistance)
     , params_(resolve_parameters(scene))
     , water_pressure_(scene.fluid.pressure)
-    , pipeline_(scene::build_pipeline(scene.effects)) {
+    , pipeline_(scene::build_pipeline(scene.effects, scene.outputs.record.energy)) {
   const std::size_t n = init.size();
   particles.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
@@ -62,7 +62,8 @@ Simulation::Simulation(const Scene& scene, const InitialParticles& init)
     sorted.set_mass_properties(k, scene.particle.density, lz_);
   }
   particles = std::move(sorted);
-  bonds.index(particles.size()); // no bonds yet: an empty per-particle index for the gather
+  // Only a scene with bonds gets the (empty) per-particle bond index the bonded gather reads.
+  if (scene.effects.bonds) bonds.index(particles.size());
   gravity_on_ = scene.effects.gravity;
   gravity_ = scene.gravity;
   bond_law_.mh = scene.mh;
@@ -138,6 +139,7 @@ void Simulation::refresh_bond_water_pressure() {
 void Simulation::rebuild_neighbours() {
   NeighbourPairs np = find_neighbour_pairs(particles, skin_);
   pairs.rebuild(std::move(np.i), std::move(np.j), particles.size());
+  contact::prepare_pair_constants(particles, pairs, params_); // radii, masses, k: fixed in a run
   auto candidates = find_wall_candidates(particles, walls, skin_);
   for (int w = 0; w < kWallCount; ++w) wall_contacts[w].rebuild(std::move(candidates[w]));
   x_at_build_ = particles.x;
@@ -173,6 +175,11 @@ void Simulation::compute_forces() {
                                              : nullptr,
                                          dt_};
   const bool with_bonds = pipeline_.bond_kernel != nullptr;
+  if (pipeline_.energy) { // sized once per contact-list change (no allocation otherwise)
+    pairs.work.resize(pairs.size());
+    for (auto& wc : wall_contacts) wc.work.resize(wc.particle.size());
+    for (auto* v : {&bonds.fn_damp, &bonds.fs_damp, &bonds.m_damp}) v->resize(bonds.size());
+  }
 #pragma omp parallel
   {
     pipeline_.pair_kernel(args);
@@ -180,6 +187,7 @@ void Simulation::compute_forces() {
     pipeline_.gather_kernel(particles, pairs, &bonds); // omp for: implicit barriers before
   }
   pipeline_.wall_kernel(particles, walls, wall_contacts.data(), params_, dt_);
+  if (pipeline_.energy) wall_contact_force_ = walls.force;
   if (with_bonds) handle_bond_breakage();
 }
 
@@ -201,6 +209,10 @@ void Simulation::handle_bond_breakage() {
     e.normal_force = bonds.kn[q] * bonds.normal_displacement[q];
     e.shear_force = bonds.shear_force[q];
     e.moment = bonds.moment[q];
+    if (pipeline_.energy) // the elastic energy the bond held (its springs vanish with it)
+      energy.bond_breakage += 0.5 * e.normal_force * e.normal_force / bonds.kn[q] +
+                              0.5 * e.shear_force * e.shear_force / bonds.ks[q] +
+                              0.5 * e.moment * e.moment / bonds.kr[q];
     bonds.breaks.push_back(e);
     const std::int64_t slot = pairs.find(i, j);
     if (slot >= 0) pairs.history.bond_broken[static_cast<std::size_t>(slot)] = 1;
@@ -235,41 +247,145 @@ void Simulation::step() {
   const double h = 0.5 * dt_;
   const double alpha = local_damping_;
   // Velocity Verlet: half kick, drift (the forces of the previous step are the current ones).
-#pragma omp parallel for schedule(static)
+  // The drift also checks the neighbour list (as neighbours_stale(), in the same pass).
+  const double limit2 = 0.25 * skin_ * skin_; // half the skin, squared
+  const double* const xb = x_at_build_.data();
+  const double* const yb = y_at_build_.data();
+  bool moved = false;
+#pragma omp parallel for reduction(|| : moved) schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     p.vx[i] += h * p.fx[i] * p.inv_mass[i];
     p.vy[i] += h * p.fy[i] * p.inv_mass[i];
     p.omega[i] += h * p.torque[i] * p.inv_inertia[i];
     p.x[i] += dt_ * p.vx[i];
     p.y[i] += dt_ * p.vy[i];
+    const double dx = p.x[i] - xb[i], dy = p.y[i] - yb[i];
+    moved = moved || (dx * dx + dy * dy > limit2);
   }
   apply_servo();
   for (int w = 0; w < kWallCount; ++w) walls.position[w] += dt_ * walls.velocity[w];
   time += dt_;
   ++step_count;
-  const bool rebuilt = neighbours_stale();
+  bool rebuilt = moved;
+  for (int w = 0; w < kWallCount; ++w)
+    rebuilt = rebuilt || std::abs(walls.position[w] - wall_at_build_[w]) > 0.5 * skin_;
   if (rebuilt) rebuild_neighbours();
   compute_forces();
   if (gravity_on_) add_gravity();
-  if (fluid_) couple_fluid();
-  if (alpha > 0.0) {
-    // Non-viscous local damping: each force component reduced by alpha|F| against the velocity.
+  if (fluid_) {
+    if (pipeline_.energy) {
+      fluid_fx_ = p.fx; // copies into kept buffers: the fluid's share is the difference
+      fluid_fy_ = p.fy;
+      couple_fluid();
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        fluid_fx_[i] = p.fx[i] - fluid_fx_[i];
+        fluid_fy_[i] = p.fy[i] - fluid_fy_[i];
+      }
+    } else {
+      couple_fluid();
+    }
+  }
+  if (alpha > 0.0 && pipeline_.energy) {
+    damping_fx_.resize(p.size());
+    damping_fy_.resize(p.size());
+    damping_t_.resize(p.size());
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) {
+      damping_fx_[i] = -alpha * std::abs(p.fx[i]) * ((p.vx[i] > 0.0) - (p.vx[i] < 0.0));
+      damping_fy_[i] = -alpha * std::abs(p.fy[i]) * ((p.vy[i] > 0.0) - (p.vy[i] < 0.0));
+      damping_t_[i] = -alpha * std::abs(p.torque[i]) * ((p.omega[i] > 0.0) - (p.omega[i] < 0.0));
+      p.fx[i] += damping_fx_[i];
+      p.fy[i] += damping_fy_[i];
+      p.torque[i] += damping_t_[i];
+    }
+  } else if (alpha > 0.0) {
+    // Non-viscous local damping: each force component reduced by alpha|F| against the velocity;
+    // the second half kick in the same pass.
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < n; ++i) {
       p.fx[i] -= alpha * std::abs(p.fx[i]) * ((p.vx[i] > 0.0) - (p.vx[i] < 0.0));
       p.fy[i] -= alpha * std::abs(p.fy[i]) * ((p.vy[i] > 0.0) - (p.vy[i] < 0.0));
       p.torque[i] -= alpha * std::abs(p.torque[i]) * ((p.omega[i] > 0.0) - (p.omega[i] < 0.0));
+      p.vx[i] += h * p.fx[i] * p.inv_mass[i];
+      p.vy[i] += h * p.fy[i] * p.inv_mass[i];
+      p.omega[i] += h * p.torque[i] * p.inv_inertia[i];
+    }
+  } else if (pipeline_.energy) {
+    damping_fx_.clear();
+  }
+  if (!(alpha > 0.0) || pipeline_.energy) {
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) {
+      p.vx[i] += h * p.fx[i] * p.inv_mass[i];
+      p.vy[i] += h * p.fy[i] * p.inv_mass[i];
+      p.omega[i] += h * p.torque[i] * p.inv_inertia[i];
     }
   }
-#pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
-    p.vx[i] += h * p.fx[i] * p.inv_mass[i];
-    p.vy[i] += h * p.fy[i] * p.inv_mass[i];
-    p.omega[i] += h * p.torque[i] * p.inv_inertia[i];
-  }
+  if (pipeline_.energy) account_energy();
   // The contact network changes between rebuilds only within the skin: re-derive the automatic
   // step there, between two complete steps (velocity Verlet needs one dt per step).
   if (rebuilt && automatic_) dt_ = automatic_time_step();
+}
+
+// The work of this step's forces F_k over the step, F_k . v_k dt with the full-step velocity v_k
+// (velocity Verlet applies F_k from v_{k-1/2} to v_{k+1/2}, whose mean is v_k). Serial sums in
+// slot order: the same for every thread count.
+void Simulation::account_energy() {
+  const ParticleSet& p = particles;
+  const double dt = dt_;
+  measure::EnergyLedger& e = energy;
+  const contact::ContactWork& cw = pairs.work;
+  for (std::size_t q = 0; q < pairs.size(); ++q) {
+    e.slip += cw.slip[q];
+    e.normal_hysteresis += cw.hysteresis[q];
+    if (cw.fn_damp[q] == 0.0 && cw.fs_damp[q] == 0.0 && cw.m_damp[q] == 0.0) continue;
+    const std::int32_t i = pairs.i[q], j = pairs.j[q];
+    const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
+    const double d = std::sqrt(dx * dx + dy * dy);
+    const double nx = dx / d, ny = dy / d, tx = -ny, ty = nx;
+    const double dvx = p.vx[i] - p.vx[j], dvy = p.vy[i] - p.vy[j];
+    const double approach = dvx * nx + dvy * ny;
+    const double slip = dvx * tx + dvy * ty + p.omega[i] * p.r[i] + p.omega[j] * p.r[j];
+    e.dashpot_normal += cw.fn_damp[q] * approach * dt;
+    e.dashpot_tangential -= cw.fs_damp[q] * slip * dt;
+    e.dashpot_rolling -= cw.m_damp[q] * (p.omega[i] - p.omega[j]) * dt;
+  }
+  for (std::size_t q = 0; q < bonds.size(); ++q) {
+    if (bonds.fn_damp[q] == 0.0 && bonds.fs_damp[q] == 0.0 && bonds.m_damp[q] == 0.0) continue;
+    const std::int32_t i = bonds.i[q], j = bonds.j[q];
+    const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
+    const double d = std::sqrt(dx * dx + dy * dy);
+    const double nx = dx / d, ny = dy / d, tx = -ny, ty = nx;
+    const double dvx = p.vx[i] - p.vx[j], dvy = p.vy[i] - p.vy[j];
+    e.dashpot_normal += bonds.fn_damp[q] * (dvx * nx + dvy * ny) * dt;
+    e.dashpot_tangential -=
+        bonds.fs_damp[q] * (dvx * tx + dvy * ty + p.omega[i] * p.r[i] + p.omega[j] * p.r[j]) * dt;
+    e.dashpot_rolling -= bonds.m_damp[q] * (p.omega[i] - p.omega[j]) * dt;
+  }
+  for (int w = 0; w < kWallCount; ++w) {
+    const contact::WallContacts& wc = wall_contacts[w];
+    const double sign = kWallInwardSign[w];
+    const double ex = kWallIsVertical[w] ? sign : 0.0, ey = kWallIsVertical[w] ? 0.0 : sign;
+    for (std::size_t q = 0; q < wc.particle.size(); ++q) {
+      e.slip += wc.work.slip[q];
+      if (wc.work.fn_damp[q] == 0.0 && wc.work.fs_damp[q] == 0.0) continue;
+      const std::int32_t i = wc.particle[q];
+      const double leaving = p.vx[i] * ex + p.vy[i] * ey - walls.velocity[w] * sign;
+      const double slip = -p.vx[i] * ey + p.vy[i] * ex - p.omega[i] * p.r[i];
+      e.dashpot_normal -= wc.work.fn_damp[q] * leaving * dt;
+      e.dashpot_tangential -= wc.work.fs_damp[q] * slip * dt;
+    }
+    // Wall speed inward x the force of the disks on it: the work the wall does on them.
+    const double inward = walls.velocity[w] * sign;
+    e.boundary_work += wall_contact_force_[w] * inward * dt;
+  }
+  if (!damping_fx_.empty())
+    for (std::size_t i = 0; i < p.size(); ++i)
+      e.local_damping -=
+          (damping_fx_[i] * p.vx[i] + damping_fy_[i] * p.vy[i] + damping_t_[i] * p.omega[i]) * dt;
+  if (fluid_)
+    for (std::size_t i = 0; i < p.size(); ++i)
+      e.fluid_work += (fluid_fx_[i] * p.vx[i] + fluid_fy_[i] * p.vy[i]) * dt;
 }
 
 double Simulation::wall_stress(int w) const {
@@ -412,12 +528,17 @@ double Simulation::elastic_energy() const {
       e += 0.5 * m * m / km;
     }
   }
-  for (int w = 0; w < kWallCount; ++w)
-    for (std::int32_t i : wall_contacts[w].particle) {
+  for (int w = 0; w < kWallCount; ++w) {
+    const contact::WallContacts& wc = wall_contacts[w];
+    for (std::size_t q = 0; q < wc.particle.size(); ++q) {
+      const std::int32_t i = wc.particle[q];
       const double centre = kWallIsVertical[w] ? particles.x[i] : particles.y[i];
       const double overlap = particles.r[i] - kWallInwardSign[w] * (centre - walls.position[w]);
-      if (overlap > 0.0) e += 0.5 * params_.wall_kn * overlap * overlap;
+      if (overlap <= 0.0) continue;
+      e += 0.5 * params_.wall_kn * overlap * overlap;
+      if (params_.wall_ks > 0.0) e += 0.5 * wc.shear_force[q] * wc.shear_force[q] / params_.wall_ks;
     }
+  }
   for (std::size_t q = 0; q < bonds.size(); ++q) {
     const double fn = bonds.kn[q] * bonds.normal_displacement[q];
     e += 0.5 * fn * fn / bonds.kn[q] +
@@ -498,7 +619,27 @@ Snapshot Simulation::snapshot(const std::string& label, const std::string& stage
     ps.fy[id] = particles.fy[k];
     ps.torque[id] = particles.torque[k];
   }
-  ContactSnapshot& cs = s.contacts;
+  s.contacts = contact_snapshot();
+  BondSnapshot& bs = s.bonds;
+  for (std::size_t b = 0; b < bonds.size(); ++b) {
+    bs.i.push_back(particles.id[bonds.i[b]]);
+    bs.j.push_back(particles.id[bonds.j[b]]);
+    bs.fn.push_back(bonds.normal_force[b]);
+    bs.fs.push_back(bonds.shear_force[b]);
+    bs.moment.push_back(bonds.moment[b]);
+    bs.width.push_back(bonds.width[b]);
+    bs.thickness.push_back(bonds.mean_thickness[b]);
+    bs.normal_strain_rate.push_back(bonds.normal_strain_rate[b]);
+    bs.shear_strain_rate.push_back(bonds.shear_strain_rate[b]);
+  }
+  s.walls.position = walls.position;
+  s.walls.velocity = walls.velocity;
+  s.walls.force = walls.force;
+  return s;
+}
+
+ContactSnapshot Simulation::contact_snapshot() const {
+  ContactSnapshot cs;
   auto push = [&](std::int64_t i, std::int64_t j, double fn, double fs, double m, double ov,
                   double nx, double ny, bool bonded) {
     cs.i.push_back(i);
@@ -533,18 +674,6 @@ Snapshot Simulation::snapshot(const std::string& label, const std::string& stage
     push(particles.id[i], particles.id[j], fn, fs, m, particles.r[i] + particles.r[j] - d, dx / d,
          dy / d, b >= 0);
   }
-  BondSnapshot& bs = s.bonds;
-  for (std::size_t b = 0; b < bonds.size(); ++b) {
-    bs.i.push_back(particles.id[bonds.i[b]]);
-    bs.j.push_back(particles.id[bonds.j[b]]);
-    bs.fn.push_back(bonds.normal_force[b]);
-    bs.fs.push_back(bonds.shear_force[b]);
-    bs.moment.push_back(bonds.moment[b]);
-    bs.width.push_back(bonds.width[b]);
-    bs.thickness.push_back(bonds.mean_thickness[b]);
-    bs.normal_strain_rate.push_back(bonds.normal_strain_rate[b]);
-    bs.shear_strain_rate.push_back(bonds.shear_strain_rate[b]);
-  }
   for (int w = 0; w < kWallCount; ++w) {
     const auto& wc = wall_contacts[w];
     for (std::size_t q = 0; q < wc.particle.size(); ++q) {
@@ -558,10 +687,7 @@ Snapshot Simulation::snapshot(const std::string& label, const std::string& stage
            false);
     }
   }
-  s.walls.position = walls.position;
-  s.walls.velocity = walls.velocity;
-  s.walls.force = walls.force;
-  return s;
+  return cs;
 }
 
 } // namespace mhdem

@@ -13,6 +13,7 @@
 #include "contact/mh_bond_law.hpp"
 #include "core/particle_set.hpp"
 #include "core/walls.hpp"
+#include "measure/energy.hpp"
 #include "mhdem/particles_input.hpp"
 #include "mhdem/results.hpp"
 #include "mhdem/scene.hpp"
@@ -20,6 +21,8 @@
 #include "sim/pore_fluid_coupling.hpp"
 
 namespace mhdem {
+
+struct CheckpointAccess; // sim/checkpoint_state.hpp: saves and restores the whole state
 
 class Simulation {
 public:
@@ -30,6 +33,8 @@ public:
   contact::ContactStore pairs;
   std::array<contact::WallContacts, kWallCount> wall_contacts;
   contact::BondStore bonds;
+  // Cumulative energy terms; accounted only when the scene records energy (pipeline().energy).
+  measure::EnergyLedger energy;
 
   // Stress-controlled walls (physics.md §7.2): v = G (sigma_target - sigma) inward,
   // G = alpha A_w / (K_n^w N_c,w dt), |v| <= max_velocity. Other walls keep their velocity.
@@ -108,8 +113,11 @@ public:
   double density() const { return density_; }
 
   Snapshot snapshot(const std::string& label, const std::string& stage) const;
+  // The contact list of a snapshot alone (disk-disk pairs with force or a bond, then disk-wall).
+  ContactSnapshot contact_snapshot() const;
 
 private:
+  friend struct CheckpointAccess;
   void compute_forces();
   bool neighbours_stale() const;
 
@@ -118,6 +126,7 @@ private:
   void couple_fluid();
   void add_gravity();
   void refresh_bond_water_pressure();
+  void account_energy(); // after the second half kick, with the full-step velocities
 
   double lz_ = 1.0;
   double density_ = 0.0;
@@ -140,6 +149,10 @@ private:
   scene::StepPipeline pipeline_;
   std::vector<double> x_at_build_, y_at_build_;
   std::array<double, kWallCount> wall_at_build_{};
+  // Energy bookkeeping of the current step (pipeline_.energy only).
+  std::array<double, kWallCount> wall_contact_force_{};
+  std::vector<double> fluid_fx_, fluid_fy_;                 // fluid force on each disk
+  std::vector<double> damping_fx_, damping_fy_, damping_t_; // local damping force on each disk
 };
 
 } // namespace mhdem

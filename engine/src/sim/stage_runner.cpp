@@ -3,13 +3,17 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
+#include "measure/bond_rates.hpp"
 #include "measure/contact_stress.hpp"
 #include "measure/loops.hpp"
+#include "measure/recorders.hpp"
 #include "mhdem/errors.hpp"
 #include "protocol/bond_activation.hpp"
 #include "protocol/ucm_generator.hpp"
+#include "sim/checkpoint_state.hpp"
 
 namespace mhdem {
 
@@ -35,6 +39,19 @@ struct WallState {
   double syy_eff() const { return syy - pore_pressure; }
 };
 
+// (max + min)/2 of the values added (measure::MidRange, with its state open to checkpoints).
+struct MidRangeState {
+  double lo = INFINITY, hi = -INFINITY;
+  bool any = false;
+  void add(double v) {
+    lo = v < lo ? v : lo;
+    hi = v > hi ? v : hi;
+    any = true;
+  }
+  double value() const { return any ? 0.5 * (lo + hi) : NAN; }
+  bool empty() const { return !any; }
+};
+
 WallState wall_state(const Simulation& sim) {
   return {0.5 * (sim.wall_stress(kLeft) + sim.wall_stress(kRight)),
           0.5 * (sim.wall_stress(kBottom) + sim.wall_stress(kTop)), sim.wall_pore_pressure()};
@@ -42,23 +59,43 @@ WallState wall_state(const Simulation& sim) {
 
 class Runner {
 public:
-  Runner(const Scene& scene, Simulation& sim, ResultSink& sink, Progress& progress)
+  Runner(const Scene& scene, Simulation& sim, ResultSink& sink, Progress& progress,
+         const CheckpointControl& checkpoints)
       : scene_(scene)
       , sim_(sim)
       , sink_(sink)
-      , progress_(progress) {
+      , progress_(progress)
+      , checkpoints_(checkpoints)
+      , recorders_(scene.outputs) {
     set_strain_reference();
+    const std::vector<SeriesChannel> channels = series_channels(scene);
+    for (std::size_t c = 0; c < channels.size(); ++c)
+      if (channels[c].name == "bond_normal_strain_rate") rate_channel_ = c;
+    time_taken_.assign(scene.outputs.snapshot_at_times.size(), false);
+  }
+
+  std::int64_t recorder_invocations() const {
+    return recorder_invocations_before_ + recorders_.invocations();
   }
 
   void run() {
-    if (scene_.outputs.snapshot_at_start) sink_.write_snapshot(sim_.snapshot("start", ""));
-    series_row();
-    for (stage_index_ = 0; stage_index_ < static_cast<int>(scene_.stages.size()); ++stage_index_)
-      run_stage(scene_.stages[static_cast<std::size_t>(stage_index_)]);
+    bool resuming = checkpoints_.resume != nullptr;
+    if (resuming) {
+      restore(*checkpoints_.resume);
+    } else {
+      if (scene_.outputs.snapshot_at_start) write_snapshot("start", "");
+      series_row();
+      stage_index_ = 0;
+    }
+    for (; stage_index_ < static_cast<int>(scene_.stages.size()); ++stage_index_) {
+      run_stage(scene_.stages[static_cast<std::size_t>(stage_index_)], resuming);
+      resuming = false;
+    }
     sink_.set_summary("steps", static_cast<double>(sim_.step_count));
     sink_.set_summary("time", sim_.time);
     sink_.set_summary("final_porosity", sim_.porosity());
     if (scene_.effects.bonds) write_bond_breaks();
+    write_conditions();
   }
 
 private:
@@ -133,6 +170,10 @@ private:
         std::fprintf(stderr, "mhdem: warning: stage '%s': inertial number %.3g exceeds %.3g\n",
                      st.name.c_str(), inertial, st.inertial_warning);
     }
+    ++shear_stages_;
+    strain_taken_.assign(scene_.outputs.snapshot_at_strains.size(), false);
+    rate_normal_ = MidRangeState();
+    rate_shear_ = MidRangeState();
     if (st.kind == StageKind::cyclic) {
       q_cyc_ = cyclic_amplitude(st);
       loop_time_.clear();
@@ -140,6 +181,12 @@ private:
       loop_eps_.clear();
       boundaries_.clear();
       cycle_eps_min_ = cycle_eps_max_ = 0.0;
+      ++cyclic_stages_;
+      moment_suffix_ = cyclic_stages_ == 1 ? "" : "@" + st.name;
+      moment_b_taken_ = false;
+      plus_previous_.reset();
+      plus_last_.reset();
+      if (scene_.outputs.moments) write_snapshot("O" + moment_suffix_, st.name);
     }
     drive_axial_walls();
   }
@@ -208,9 +255,14 @@ private:
       add_loop_sample(q, eps);
       boundaries_.push_back(sim_.time);
       cycle_eps_min_ = cycle_eps_max_ = eps;
+      if (scene_.outputs.moments) plus_reversal(st);
     } else if (direction_ < 0.0 && q <= -q_cyc_) {
       direction_ = 1.0;
       add_loop_sample(q, eps);
+      if (scene_.outputs.moments && !moment_b_taken_) {
+        moment_b_taken_ = true;
+        write_snapshot("B" + moment_suffix_, st.name);
+      }
     }
     drive_axial_walls();
     const int complete = std::max(0, static_cast<int>(boundaries_.size()) - 1);
@@ -270,9 +322,11 @@ private:
   }
 
   // ---- one stage -------------------------------------------------------------------------------
-  void run_stage(const Stage& st) {
+  // `resuming`: continue the stage from the restored state (a checkpoint within its stepping
+  // loop) instead of starting it.
+  void run_stage(const Stage& st, bool resuming) {
     progress_.begin_stage(st.name, stage_index_, static_cast<int>(scene_.stages.size()));
-    if (st.kind == StageKind::generate) {
+    if (!resuming && st.kind == StageKind::generate) {
       const protocol::UcmReport report = protocol::generate_ucm(scene_, st, sim_);
       set_strain_reference();
       sink_.set_summary("ucm_void_ratio", report.void_ratio);
@@ -282,7 +336,7 @@ private:
       finish_stage(st, report.steps, "specimen generated, e_p = " + fmt(report.void_ratio));
       return;
     }
-    if (st.kind == StageKind::activate_bonds) {
+    if (!resuming && st.kind == StageKind::activate_bonds) {
       const protocol::BondActivationReport r = protocol::activate_bonds(scene_, st, sim_);
       bond_threshold_saturation_ = st.bonding.threshold_saturation;
       sink_.set_summary("bond_count", static_cast<double>(r.bonds));
@@ -299,10 +353,15 @@ private:
                        ", S_MH = " + fmt(r.achieved_saturation));
       return;
     }
-    configure(st);
-    const double t0 = sim_.time, porosity0 = sim_.porosity();
+    if (!resuming) {
+      configure(st);
+      stage_t0_ = sim_.time;
+      stage_porosity0_ = sim_.porosity();
+      stage_steps_ = 0;
+    }
+    const double t0 = stage_t0_, porosity0 = stage_porosity0_;
     std::string reason;
-    std::int64_t steps = 0;
+    std::int64_t steps = stage_steps_;
     const Outputs& out = scene_.outputs;
     while (reason.empty()) {
       if (steps >= st.max_steps) {
@@ -319,9 +378,14 @@ private:
       reason = after_step(st, steps, sim_.time - t0);
       if (sim_.step_count % out.series_every == 0) series_row();
       if (out.snapshot_every > 0 && sim_.step_count % out.snapshot_every == 0)
-        sink_.write_snapshot(sim_.snapshot("periodic", st.name));
+        write_snapshot("periodic", st.name);
+      requested_snapshots(st);
       if (steps % kCheckEvery == 0)
         progress_.update(steps, sim_.time, progress_fraction(st, sim_.time - t0, porosity0, steps));
+      if (checkpoints_.every > 0 && reason.empty() && sim_.step_count % checkpoints_.every == 0) {
+        stage_steps_ = steps;
+        checkpoints_.write(save());
+      }
     }
     finish_stage(st, steps, reason);
   }
@@ -332,12 +396,158 @@ private:
     if (sim_.step_count % scene_.outputs.series_every != 0 || st.kind == StageKind::generate ||
         st.kind == StageKind::activate_bonds)
       series_row();
-    if (scene_.outputs.snapshot_at_stage_end) sink_.write_snapshot(sim_.snapshot("end", st.name));
+    if (st.kind == StageKind::cyclic && scene_.outputs.moments) {
+      // C: the +q_cyc reversal that starts the last complete cycle (else the last one); D: now.
+      const std::optional<Snapshot>& c = boundaries_.size() >= 2 ? plus_previous_ : plus_last_;
+      if (c) {
+        Snapshot snap = *c;
+        snap.label = "C" + moment_suffix_;
+        sink_.write_snapshot(snap);
+      }
+      write_snapshot("D" + moment_suffix_, st.name);
+      plus_previous_.reset();
+      plus_last_.reset();
+    }
+    if (scene_.outputs.snapshot_at_stage_end) write_snapshot("end", st.name);
     const std::string prefix = "stage_" + std::to_string(stage_index_) + "_";
     sink_.set_summary(prefix + "steps", static_cast<double>(steps));
     if (st.kind == StageKind::monotonic) write_peak();
     if (st.kind == StageKind::cyclic) write_cycles(st);
+    if ((st.kind == StageKind::monotonic || st.kind == StageKind::cyclic) &&
+        scene_.outputs.record.bond_rates)
+      write_rate_summary(st);
     progress_.end_stage(reason);
+  }
+
+  // ---- checkpoints -----------------------------------------------------------------------------
+  static constexpr std::uint64_t kStateMagic = 0x314B43524E55524DULL; // "MRUNRCK1"
+
+  std::string save() {
+    Archive a = Archive::saver();
+    state_io(a);
+    return a.take();
+  }
+  void restore(const std::string& bytes) {
+    Archive a = Archive::loader(bytes);
+    state_io(a);
+    if (!a.exhausted()) throw std::runtime_error("checkpoint state: unexpected trailing bytes");
+  }
+  // Every member that changes during a run (scene_, sink_, progress_ and rate_channel_ are fixed).
+  void state_io(Archive& a) {
+    std::uint64_t magic = kStateMagic;
+    a(magic);
+    if (magic != kStateMagic) throw std::runtime_error("checkpoint state: not a run state");
+    CheckpointAccess::io(a, sim_);
+    std::int64_t stages = static_cast<std::int64_t>(scene_.stages.size());
+    a(stages);
+    if (stages != static_cast<std::int64_t>(scene_.stages.size()))
+      throw std::runtime_error("checkpoint state: the stage list differs from the scene's");
+    a(stage_index_);
+    a(stage_t0_);
+    a(stage_porosity0_);
+    a(stage_steps_);
+    for (double* v : {&h0_, &w0_, &simulated_rate_, &direction_, &confining_, &p0_, &peak_q_,
+                      &peak_strain_, &q_f_, &q_at_5_percent_, &q_cyc_, &cycle_eps_min_,
+                      &cycle_eps_max_, &bond_threshold_saturation_})
+      a(*v);
+    a(liquefaction_cycle_);
+    a(cyclic_tables_);
+    a(loop_time_);
+    a(loop_q_);
+    a(loop_eps_);
+    a(boundaries_);
+    std::int64_t invocations = recorder_invocations();
+    a(invocations);
+    recorder_invocations_before_ = invocations - recorders_.invocations();
+    a(rate_normal_);
+    a(rate_shear_);
+    a(shear_stages_);
+    a(cyclic_stages_);
+    a(moment_suffix_);
+    a(moment_b_taken_);
+    for (std::optional<Snapshot>* o : {&plus_previous_, &plus_last_}) {
+      bool has = o->has_value();
+      a(has);
+      if (a.loading()) {
+        if (has)
+          o->emplace();
+        else
+          o->reset();
+      }
+      if (has) snapshot_state(a, **o);
+    }
+    a(time_taken_);
+    a(strain_taken_);
+  }
+
+  // ---- snapshots -------------------------------------------------------------------------------
+  Snapshot make_snapshot(const std::string& label, const std::string& stage) {
+    Snapshot s = sim_.snapshot(label, stage);
+    s.axial_strain = axial_strain();
+    s.q = wall_state(sim_).q();
+    recorders_.decorate(sim_, s);
+    return s;
+  }
+  void write_snapshot(const std::string& label, const std::string& stage) {
+    sink_.write_snapshot(make_snapshot(label, stage));
+  }
+
+  // A +q_cyc reversal of a cyclic stage: the first is A; the last two are kept for C.
+  void plus_reversal(const Stage& st) {
+    if (boundaries_.size() == 1) {
+      plus_last_ = make_snapshot("A" + moment_suffix_, st.name);
+      sink_.write_snapshot(*plus_last_);
+      return;
+    }
+    plus_previous_ = std::move(plus_last_);
+    plus_last_ = make_snapshot("C" + moment_suffix_, st.name);
+  }
+
+  // outputs.snapshot_at_times (once per run) and snapshot_at_strains (once per shear stage).
+  void requested_snapshots(const Stage& st) {
+    const Outputs& out = scene_.outputs;
+    for (std::size_t k = 0; k < out.snapshot_at_times.size(); ++k)
+      if (!time_taken_[k] && sim_.time >= out.snapshot_at_times[k].value - 0.5 * sim_.time_step()) {
+        time_taken_[k] = true;
+        write_snapshot("time:" + value_text(out.snapshot_at_times[k]), st.name);
+      }
+    if (simulated_rate_ <= 0.0) return;
+    const double eps = axial_strain();
+    for (std::size_t k = 0; k < out.snapshot_at_strains.size(); ++k) {
+      const double target = out.snapshot_at_strains[k].value;
+      if (strain_taken_[k] || (target >= 0.0 ? eps < target : eps > target)) continue;
+      strain_taken_[k] = true;
+      write_snapshot("strain:" + value_text(out.snapshot_at_strains[k]) +
+                         (shear_stages_ == 1 ? "" : "@" + st.name),
+                     st.name);
+    }
+  }
+  static std::string value_text(const RequestedSnapshot& r) {
+    return r.text.empty() ? fmt(r.value) : r.text;
+  }
+
+  void write_rate_summary(const Stage& st) {
+    if (rate_normal_.empty()) return;
+    const double n = rate_normal_.value(), s = rate_shear_.value();
+    sink_.set_summary("bond_normal_strain_rate_shearing", n);
+    sink_.set_summary("bond_shear_strain_rate_shearing", s);
+    sink_.set_summary("bond_normal_strain_rate_shearing_percent_per_min",
+                      measure::percent_per_min(n, st.time_scale));
+    sink_.set_summary("bond_shear_strain_rate_shearing_percent_per_min",
+                      measure::percent_per_min(s, st.time_scale));
+  }
+
+  // Conditions of the run for titles and tables (always written).
+  void write_conditions() {
+    sink_.set_summary("temperature_K", scene_.effects.bonds ? scene_.mh.temperature : NAN);
+    double confining = NAN, time_scale = NAN, monotonic_scale = NAN;
+    for (const Stage& st : scene_.stages) {
+      if (st.kind == StageKind::consolidate) confining = st.stress;
+      if (st.kind == StageKind::cyclic) time_scale = st.time_scale;
+      if (st.kind == StageKind::monotonic) monotonic_scale = st.time_scale;
+    }
+    sink_.set_summary("confining_stress", confining);
+    sink_.set_summary("time_scale", std::isnan(time_scale) ? monotonic_scale : time_scale);
   }
 
   void write_peak() {
@@ -405,27 +615,6 @@ private:
     sink_.set_summary("bonds_broken", static_cast<double>(breaks.size()));
   }
 
-  // Intact-bond measurements for the series (physics.md §8): mean bond strain rates, S_MH.
-  struct BondState {
-    double normal_rate = 0.0, shear_rate = 0.0, saturation = 0.0;
-  };
-  BondState bond_state() const {
-    const contact::BondStore& b = sim_.bonds;
-    BondState s;
-    if (b.size() == 0) return s;
-    double area = 0.0;
-    for (std::size_t k = 0; k < b.size(); ++k) {
-      s.normal_rate += b.normal_strain_rate[k];
-      s.shear_rate += b.shear_strain_rate[k];
-      area += b.area[k];
-    }
-    s.normal_rate /= static_cast<double>(b.size());
-    s.shear_rate /= static_cast<double>(b.size());
-    const double void_area = sim_.walls.area() * sim_.porosity();
-    s.saturation = area / void_area + bond_threshold_saturation_;
-    return s;
-  }
-
   // ---- recording -------------------------------------------------------------------------------
   void set_strain_reference() {
     h0_ = sim_.walls.height();
@@ -448,66 +637,70 @@ private:
     const auto n = static_cast<double>(sim_.particles.size());
     const double porosity = sim_.porosity();
     const bool shearing = simulated_rate_ > 0.0;
-    const BondState bonds = bond_state();
     const PoreFluidCoupling* fluid = sim_.pore_fluid();
     if (shearing && stage_index_ < static_cast<int>(scene_.stages.size()) &&
         scene_.stages[static_cast<std::size_t>(stage_index_)].kind == StageKind::cyclic)
       add_loop_sample(ws.q(), axial_strain());
-    sink_.append_series(
-        {sim_.time,
-         static_cast<double>(sim_.step_count),
-         static_cast<double>(stage_index_),
-         sim_.time_step(),
-         w.position[kLeft],
-         w.position[kRight],
-         w.position[kBottom],
-         w.position[kTop],
-         w.force[kLeft],
-         w.force[kRight],
-         w.force[kBottom],
-         w.force[kTop],
-         ws.sxx,
-         ws.syy,
-         ws.sxx_eff(),
-         ws.syy_eff(),
-         ws.q(),
-         ws.p(),
-         axial_strain(),
-         lateral_strain(),
-         axial_strain() + lateral_strain(),
-         porosity / (1.0 - porosity),
-         cs.xx,
-         cs.yy,
-         cs.xy,
-         sim_.kinetic_energy(),
-         sim_.elastic_energy(),
-         contacts,
-         static_cast<double>(sim_.wall_contact_count()),
-         2.0 * contacts / n,
-         porosity,
-         sim_.unbalanced_force_ratio(),
-         shearing ? inertial_number() : 0.0,
-         static_cast<double>(sim_.rebuild_count),
-         static_cast<double>(sim_.bonds.size()),
-         static_cast<double>(sim_.bonds.broken_count(contact::BondBreak::tension)),
-         static_cast<double>(sim_.bonds.broken_count(contact::BondBreak::compression)),
-         static_cast<double>(sim_.bonds.broken_count(contact::BondBreak::shear_rolling)),
-         bonds.normal_rate,
-         bonds.shear_rate,
-         bonds.saturation,
-         fluid ? fluid->mean_pressure() : 0.0,
-         fluid ? fluid->min_pressure() : 0.0,
-         fluid ? fluid->max_pressure() : 0.0,
-         fluid ? fluid->mean_pressure() - fluid->reference_pressure() : 0.0,
-         fluid ? fluid->fluid_mass() : 0.0,
-         fluid ? (fluid->drained() ? 0.0 : 1.0) : 0.0});
+    std::vector<double> row{sim_.time,
+                            static_cast<double>(sim_.step_count),
+                            static_cast<double>(stage_index_),
+                            sim_.time_step(),
+                            w.position[kLeft],
+                            w.position[kRight],
+                            w.position[kBottom],
+                            w.position[kTop],
+                            w.force[kLeft],
+                            w.force[kRight],
+                            w.force[kBottom],
+                            w.force[kTop],
+                            ws.sxx,
+                            ws.syy,
+                            ws.sxx_eff(),
+                            ws.syy_eff(),
+                            ws.q(),
+                            ws.p(),
+                            axial_strain(),
+                            lateral_strain(),
+                            axial_strain() + lateral_strain(),
+                            porosity / (1.0 - porosity),
+                            cs.xx,
+                            cs.yy,
+                            cs.xy,
+                            sim_.kinetic_energy(),
+                            sim_.elastic_energy(),
+                            contacts,
+                            static_cast<double>(sim_.wall_contact_count()),
+                            2.0 * contacts / n,
+                            porosity,
+                            sim_.unbalanced_force_ratio(),
+                            shearing ? inertial_number() : 0.0,
+                            static_cast<double>(sim_.rebuild_count),
+                            fluid ? fluid->mean_pressure() : 0.0,
+                            fluid ? fluid->min_pressure() : 0.0,
+                            fluid ? fluid->max_pressure() : 0.0,
+                            fluid ? fluid->mean_pressure() - fluid->reference_pressure() : 0.0,
+                            fluid ? fluid->fluid_mass() : 0.0,
+                            fluid ? (fluid->drained() ? 0.0 : 1.0) : 0.0};
+    if (recorders_.record().any()) {
+      recorders_.append_series(sim_, bond_threshold_saturation_, row);
+      if (shearing && rate_channel_ > 0) { // (max + min)/2 during shearing (physics.md §8)
+        rate_normal_.add(row[rate_channel_]);
+        rate_shear_.add(row[rate_channel_ + 1]);
+      }
+    }
+    sink_.append_series(row);
   }
 
   const Scene& scene_;
   Simulation& sim_;
   ResultSink& sink_;
   Progress& progress_;
+  const CheckpointControl& checkpoints_;
   int stage_index_ = 0;
+  // The running stage's stepping loop: its start time and porosity, and steps taken.
+  double stage_t0_ = 0.0, stage_porosity0_ = 0.0;
+  std::int64_t stage_steps_ = 0;
+  std::int64_t recorder_invocations_before_ = 0; // recorder calls before a resume
   double h0_ = 1.0, w0_ = 1.0;
   double simulated_rate_ = 0.0, direction_ = 1.0, confining_ = 0.0, p0_ = 0.0;
   double peak_q_ = 0.0, peak_strain_ = 0.0, q_f_ = NAN, q_at_5_percent_ = NAN;
@@ -515,12 +708,20 @@ private:
   int liquefaction_cycle_ = 0, cyclic_tables_ = 0;
   double bond_threshold_saturation_ = 0.0;
   std::vector<double> loop_time_, loop_q_, loop_eps_, boundaries_;
+  measure::RecorderSet recorders_;
+  std::size_t rate_channel_ = 0; // index of bond_normal_strain_rate in the row (0 = none)
+  MidRangeState rate_normal_, rate_shear_;
+  int shear_stages_ = 0, cyclic_stages_ = 0;
+  std::string moment_suffix_;
+  bool moment_b_taken_ = false;
+  std::optional<Snapshot> plus_previous_, plus_last_; // the last two +q_cyc reversals (for C)
+  std::vector<bool> time_taken_, strain_taken_;
 };
 
 } // namespace
 
-std::vector<SeriesChannel> series_channels() {
-  return {
+std::vector<SeriesChannel> series_channels(const Scene& scene) {
+  std::vector<SeriesChannel> channels = {
       {"time", "s", "simulated time"},
       {"step", "1", "step number"},
       {"stage", "1", "index of the running stage in the scene's stage list"},
@@ -555,13 +756,6 @@ std::vector<SeriesChannel> series_channels() {
       {"unbalanced_force_ratio", "1", "mean |net force| / mean |contact force|"},
       {"inertial_number", "1", "simulated strain rate x mean d x sqrt(rho_s / p') (shear stages)"},
       {"neighbour_rebuilds", "1", "neighbour-list rebuilds so far"},
-      {"bonds", "1", "intact MH bonds"},
-      {"bonds_broken_tension", "1", "bonds broken in tension so far"},
-      {"bonds_broken_compression", "1", "bonds broken in compression so far"},
-      {"bonds_broken_shear", "1", "bonds broken in shear/rolling so far"},
-      {"bond_normal_strain_rate", "1/s", "mean |u_n'|/t over intact bonds (simulated time)"},
-      {"bond_shear_strain_rate", "1/s", "mean |u_s'|/t over intact bonds (simulated time)"},
-      {"saturation_mh", "1", "S_MH of the intact bonds (Eq. 28)"},
       {"pore_pressure", "Pa", "mean pore pressure (fluid-volume weighted; 0 without pore fluid)"},
       {"pore_pressure_min", "Pa", "smallest cell pore pressure (lumped: = pore_pressure)"},
       {"pore_pressure_max", "Pa", "largest cell pore pressure (lumped: = pore_pressure)"},
@@ -569,10 +763,16 @@ std::vector<SeriesChannel> series_channels() {
       {"fluid_mass", "kg", "pore fluid mass in the sample (per thickness L_z)"},
       {"undrained", "1", "1 while the fluid is undrained (mass conserved), else 0"},
   };
+  for (SeriesChannel& c : measure::RecorderSet(scene.outputs).channels())
+    channels.push_back(std::move(c));
+  return channels;
 }
 
-void run_stages(const Scene& scene, Simulation& sim, ResultSink& sink, Progress& progress) {
-  Runner(scene, sim, sink, progress).run();
+RunStats run_stages(const Scene& scene, Simulation& sim, ResultSink& sink, Progress& progress,
+                    const CheckpointControl& checkpoints) {
+  Runner runner(scene, sim, sink, progress, checkpoints);
+  runner.run();
+  return {runner.recorder_invocations()};
 }
 
 } // namespace mhdem

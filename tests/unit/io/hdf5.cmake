@@ -25,3 +25,17 @@ set_tests_properties(cli_info_fixture PROPERTIES FIXTURES_REQUIRED h5fixture
 add_test(NAME cli_info_fixture_tables COMMAND $<TARGET_FILE:mhdem> info ${MHDEM_H5_FIXTURE})
 set_tests_properties(cli_info_fixture_tables PROPERTIES FIXTURES_REQUIRED h5fixture
   PASS_REGULAR_EXPRESSION "tables: 1\n  cycles: 3 rows, 10 columns\n    cycle +\\[1\\] +cycle number\n.*    end_time +\\[s\\] +cycle end\n.*summary: 4 values.*  q_f +60000\\.5\n  q_f_strain +0\\.0125")
+
+# Issue 6 end-to-end: a small bonded cyclic scene with every recorder; its result holds the named
+# snapshots O, A, B, C, D and every recorder dataset (checked by h5py), listed by `mhdem info`.
+set(MHDEM_RECORDERS_H5 ${CMAKE_CURRENT_BINARY_DIR}/recorders_e2e.h5)
+add_test(NAME cli_recorders_run
+  COMMAND $<TARGET_FILE:mhdem> run ${CMAKE_CURRENT_SOURCE_DIR}/recorders_scene.yaml
+          -o ${MHDEM_RECORDERS_H5} --quiet)
+set_tests_properties(cli_recorders_run PROPERTIES FIXTURES_SETUP recorders_h5 TIMEOUT 1200)
+add_test(NAME cli_recorders_datasets
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_recorders.py ${MHDEM_RECORDERS_H5})
+set_tests_properties(cli_recorders_datasets PROPERTIES FIXTURES_REQUIRED recorders_h5)
+add_test(NAME cli_recorders_info COMMAND $<TARGET_FILE:mhdem> info ${MHDEM_RECORDERS_H5})
+set_tests_properties(cli_recorders_info PROPERTIES FIXTURES_REQUIRED recorders_h5
+  PASS_REGULAR_EXPRESSION "recorders: force_chains \\([0-9]+ snapshots\\), fabric .*apr .*bond_rates .*saturation .*energy")

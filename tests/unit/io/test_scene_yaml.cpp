@@ -1004,7 +1004,7 @@ TEST(SceneYaml, RoundTripIsBitExactForAwkwardDoubles) {
   s.box.x_max = 0.30000000000000004;
   s.stages[0].wall_velocity[mhdem::kTop] = -1.0 / 7.0;
   s.stages[0].name = "true";
-  s.stages[1].name = "~";
+  s.stages[1].name.assign(1, '~'); // not = "~": GCC 12 false -Wrestrict at -O3 (PR 105329)
   expect_round_trip(s, dir);
   fs::remove_all(dir);
 }
@@ -1527,7 +1527,7 @@ TEST(SceneYaml, RoundTripBondAndFluidScenes) {
   t.fluid.eos.temperature_C = -29.999999999999996;
   t.fluid.grid.drained_pressure = 2.0 / 3.0;
   t.stages[1].bonding.saturation = 0.30000000000000004;
-  t.stages[1].bonding.max_gap = 1.0 / 3.0;
+  t.stages[1].bonding.max_gap = 1.0e-4 / 3.0; // below half the skin (a config rule)
   expect_round_trip(t, dir);
   fs::remove_all(dir);
 }

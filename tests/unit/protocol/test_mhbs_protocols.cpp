@@ -81,7 +81,7 @@ MemorySink run_on(Simulation& sim, const Scene& base, std::vector<Stage> stages)
   s.stages = std::move(stages);
   s.outputs.snapshot_at_start = false;
   MemorySink sink;
-  sink.begin("", {}, series_channels());
+  sink.begin("", {}, series_channels(s));
   Progress quiet(false);
   run_stages(s, sim, sink, quiet);
   return sink;

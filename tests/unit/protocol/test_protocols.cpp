@@ -51,7 +51,7 @@ std::unique_ptr<Specimen> run(Scene scene) {
   auto sp = std::make_unique<Specimen>();
   sp->scene = scene;
   sp->sim = std::make_unique<Simulation>(scene, generate_particles(scene.particles, scene.box, 3));
-  sp->sink.begin("", {}, series_channels());
+  sp->sink.begin("", {}, series_channels(scene));
   Progress quiet(false);
   run_stages(sp->scene, *sp->sim, sp->sink, quiet);
   return sp;
@@ -89,7 +89,7 @@ protected:
     s.stages = {st};
     s.outputs.snapshot_at_start = false;
     MemorySink sink;
-    sink.begin("", {}, series_channels());
+    sink.begin("", {}, series_channels(s));
     Progress quiet(false);
     run_stages(s, sim, sink, quiet);
     return {std::move(sim), std::move(sink)};

@@ -44,7 +44,7 @@ TEST(StageRunner, CompressesToTargetPorosityThenRelaxes) {
   const Scene s = compress_scene();
   Simulation sim(s, generate_particles(s.particles, s.box, 4));
   MemorySink sink;
-  sink.begin("", {}, series_channels());
+  sink.begin("", {}, series_channels(s));
   Progress quiet(false);
   run_stages(s, sim, sink, quiet);
   EXPECT_LE(sim.porosity(), 0.2);

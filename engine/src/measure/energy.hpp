@@ -1,0 +1,27 @@
+#pragma once
+// Cumulative energy terms of a run (record: energy; docs/model.md "Energy terms"), in J from the
+// run start. Filled by Simulation::account_energy after each step from the per-contact work the
+// energy kernels write; the sums run serially in slot order, so they do not depend on the thread
+// count.
+
+namespace mhdem::measure {
+
+struct EnergyLedger {
+  double dashpot_normal = 0.0;     // normal dashpots (disk-disk, bonds, walls)
+  double dashpot_tangential = 0.0; // tangential dashpots
+  double dashpot_rolling = 0.0;    // rolling dashpots
+  double local_damping = 0.0;      // non-viscous local damping
+  double slip = 0.0;               // Coulomb sliding + rolling limit (+ springs reset on opening)
+  double normal_hysteresis = 0.0;  // Walton–Braun loading/unloading hysteresis
+  double bond_breakage = 0.0;      // elastic energy stored in bonds when they broke
+  double boundary_work = 0.0;      // work done by the walls (contact forces) on the disks
+  double fluid_work = 0.0;         // work done by the pore fluid on the disks (not the walls)
+
+  // Everything that left the disks' mechanical energy (KE + elastic) for good.
+  double dissipated() const {
+    return dashpot_normal + dashpot_tangential + dashpot_rolling + local_damping + slip +
+           normal_hysteresis + bond_breakage;
+  }
+};
+
+} // namespace mhdem::measure

@@ -1,0 +1,7 @@
+# expect: outputs.record.1
+name: bond rates need bonds
+particles: {source: generate, count: 100}
+walls: {x_min: 0.0, x_max: 0.1, y_min: 0.0, y_max: 0.2}
+stages:
+  - {name: settle, kind: relax, end: {unbalanced_force_ratio: 1.0e-3}}
+outputs: {record: [fabric, bond_rates]}
