@@ -48,3 +48,25 @@ add_test(NAME undrained_cyclic
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/undrained_cyclic.py $<TARGET_FILE:mhdem>
           ${CMAKE_CURRENT_BINARY_DIR}/undrained_cyclic)
 set_tests_properties(undrained_cyclic PROPERTIES TIMEOUT 2400 LABELS protocol)
+
+# The Snakemake workflow (issue 8). Lint and the paper profile's dry run are quick and run with
+# every ctest. The smoke profile (every figure and table, ~10 min on 2 cores) and the checks of
+# its outputs carry the label workflow_smoke: scripts/test runs them after the other tests,
+#   ctest --test-dir build -L workflow_smoke --output-on-failure
+# (and the main ctest call excludes them with -LE workflow_smoke).
+add_test(NAME workflow_lint
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_workflow.py lint ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(workflow_lint PROPERTIES LABELS workflow TIMEOUT 300)
+add_test(NAME workflow_paper_dry_run
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_workflow.py dryrun ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR} paper)
+set_tests_properties(workflow_paper_dry_run PROPERTIES LABELS workflow TIMEOUT 300)
+add_test(NAME workflow_smoke_run
+  COMMAND /usr/bin/snakemake all --cores 2 --keep-going --rerun-incomplete
+          --config profile=smoke build_dir=${CMAKE_BINARY_DIR}
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(workflow_smoke_run PROPERTIES LABELS workflow_smoke TIMEOUT 2700 RUN_SERIAL TRUE
+  FIXTURES_SETUP workflow_smoke)
+add_test(NAME workflow_smoke_outputs
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_workflow.py outputs ${PROJECT_SOURCE_DIR} smoke)
+set_tests_properties(workflow_smoke_outputs PROPERTIES LABELS workflow_smoke TIMEOUT 300
+  FIXTURES_REQUIRED workflow_smoke)

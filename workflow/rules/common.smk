@@ -1,0 +1,149 @@
+# Configuration, paths and helpers shared by the rules.
+import itertools
+import subprocess
+import tempfile
+
+import yaml
+
+
+sys.path.insert(0, os.path.join(workflow.basedir, "scripts"))
+import mhlib  # noqa: E402  (its YAML loader reads 6.0e8 as a number, like the engine)
+
+
+def _load(path):
+    return mhlib.load_yaml(path)
+
+
+PROFILE = config["profile"]
+_profile_path = os.path.join(ROOT, "configs", "profiles", f"{PROFILE}.yaml")
+if not os.path.exists(_profile_path):
+    raise ValueError(f"profile {PROFILE!r}: expected configs/profiles/{PROFILE}.yaml, got no such file")
+config["settings"] = _load(_profile_path)
+config["study"] = _load(os.path.join(ROOT, "configs", "series", "study.yaml"))
+config["series_defs"] = {s: _load(os.path.join(ROOT, "configs", "series", f"{s}.yaml"))
+                         for s in config["series"]}
+validate(config, os.path.join(workflow.basedir, "schemas", "config.schema.yaml"))
+
+SET = config["settings"]
+BUILD = config["build_dir"] or os.environ.get("MHDEM_BUILD_DIR") or os.path.join(ROOT, "build")
+BUILD = os.path.abspath(BUILD)
+MHDEM = os.path.join(BUILD, "bin", "mhdem")
+MATERIAL = os.path.join(BUILD, "bin", "mhdem-material")
+VALIDATE = os.path.join(BUILD, "bin", "mhdem-validate")
+RENDER = os.path.join(BUILD, "bin", "mhdem-render")
+PY = sys.executable  # Debian's python3 (h5py); never the python3 on PATH (toolchain.md §3)
+SCRIPTS = os.path.join(workflow.basedir, "scripts")
+MAKE_SCENE = os.path.join(SCRIPTS, "make_scene.py")
+STUDY = os.path.join(ROOT, "configs", "series", "study.yaml")
+PROFILE_FILE = _profile_path
+RES = f"results/{PROFILE}"
+FIG = f"figures/{PROFILE}"
+LOGS = f"{RES}/logs"
+THREADS = SET["threads"]
+# The profile settings a simulation depends on (a params value, so that changing one re-runs the
+# runs, while render_width, resources or validation settings do not).
+RUN_SETTINGS = ";".join(f"{k}={SET[k]}" for k in ("particles", "seed", "time_scale", "cycles",
+                        "monotonic_max_strain", "series_every", "max_steps"))
+ENV = f"OMP_NUM_THREADS={THREADS} OMP_WAIT_POLICY=passive"
+
+
+def lab(x):
+    """Number -> path label: 0.1 -> '0.1', 1.0 -> '1', 0.25 (S_MH) handled by slab."""
+    return f"{float(x):g}"
+
+
+def slab(s):
+    return f"{round(float(s) * 100, 6):g}"  # S_MH fraction -> percent label
+
+
+# --- the conditions -------------------------------------------------------------------------
+MHBS_SERIES = [s for s in ("T01", "T02", "T03") if s in config["series_defs"]]
+
+
+def series_conditions(name):
+    d = config["series_defs"][name]
+    return [(lab(t), slab(s), lab(g)) for t, s, g in
+            itertools.product(d["T_K"], d["S_MH"], d["sigma_c_MPa"])]
+
+
+CONDITIONS = sorted({c for s in MHBS_SERIES for c in series_conditions(s)})
+AMPS = ["qsand", "qmhbs"]
+_sand = config["series_defs"].get("sand", {"monotonic_sigma_c_MPa": [], "cyclic_sigma_c_MPa": []})
+SAND_SIGMAS = sorted({lab(g) for g in _sand["monotonic_sigma_c_MPa"]} | {c[2] for c in CONDITIONS},
+                     key=float)
+SAND_CYCLIC = [lab(g) for g in _sand["cyclic_sigma_c_MPa"]]
+BASE = ("283", "25", "1")  # physics.md §7.4 base case
+if BASE not in CONDITIONS:
+    BASE = CONDITIONS[0]
+
+
+def cid(c):
+    return f"T{c[0]}_S{c[1]}_s{c[2]}"
+
+
+def mhbs_cyclic(c, amp):
+    return f"{RES}/mhbs/cyc_{cid(c)}_{amp}.h5"
+
+
+def mhbs_monotonic(c):
+    return f"{RES}/mhbs/mono_{cid(c)}.h5"
+
+
+def sand_monotonic(sig):
+    return f"{RES}/sand/mono_s{sig}.h5"
+
+
+def sand_cyclic(sig):
+    return f"{RES}/sand/cyc_s{sig}.h5"
+
+
+def series_runs(name):
+    return [mhbs_cyclic(c, a) for c in series_conditions(name) for a in AMPS]
+
+
+ALL_RUNS = ([f"{RES}/specimen.h5"] + [f"{RES}/sand/consol_s{g}.h5" for g in SAND_SIGMAS]
+            + [sand_monotonic(g) for g in SAND_SIGMAS] + [sand_cyclic(g) for g in SAND_CYCLIC]
+            + [mhbs_monotonic(c) for c in CONDITIONS]
+            + [mhbs_cyclic(c, a) for c in CONDITIONS for a in AMPS])
+
+
+# --- engine capabilities: the schema-v2 recorders (/work/notes/schema_v2.md) -------------------
+def _engine_takes_recorders():
+    """True if this mhdem accepts outputs.record (probe with `mhdem check`)."""
+    if not os.path.exists(MHDEM):
+        return False
+    with tempfile.NamedTemporaryFile("w", suffix=".yaml", delete=False) as f:
+        f.write("name: probe\nparticles: {source: generate, count: 10}\n"
+                "walls: {x_min: 0, x_max: 0.1, y_min: 0, y_max: 0.2}\n"
+                "stages: [{name: s, end: {duration: 1.0e-3}}]\n"
+                "outputs: {record: [force_chains, fabric, apr, energy]}\n")
+    try:
+        r = subprocess.run([MHDEM, "check", f.name], capture_output=True, timeout=30)
+        return r.returncode == 0
+    except (OSError, subprocess.SubprocessError):
+        return False
+    finally:
+        os.unlink(f.name)
+
+
+RECORDERS = _engine_takes_recorders()
+REC_SAND = "--record force_chains,fabric,apr,energy" if RECORDERS else ""
+REC_MHBS = "--record force_chains,fabric,apr,bond_rates,saturation,energy" if RECORDERS else ""
+
+
+wildcard_constraints:
+    T="[0-9.]+",
+    S="[0-9.]+",
+    sig="[0-9.]+",
+    amp="qsand|qmhbs",
+
+
+def qf_source(w):
+    """The monotonic result whose q_f sets the amplitude of an MHBS cyclic run."""
+    if w.amp == "qsand":
+        return sand_monotonic(w.sig)
+    return f"{RES}/mhbs/mono_T{w.T}_S{w.S}_s{w.sig}.h5"
+
+
+def series_inputs(series):
+    return {"runs": series_runs(series) if series in config["series_defs"] else []}

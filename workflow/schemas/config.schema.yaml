@@ -1,0 +1,115 @@
+$schema: "http://json-schema.org/draft-07/schema#"
+description: >-
+  The workflow configuration after loading (workflow/config.yaml + --config, plus the files it
+  names): settings = configs/profiles/<profile>.yaml, study = configs/series/study.yaml,
+  series_defs = configs/series/<name>.yaml.
+type: object
+required: [profile, build_dir, series, settings, study, series_defs]
+properties:
+  profile: {type: string, pattern: "^[A-Za-z0-9_-]+$"}
+  build_dir: {type: string}
+  series:
+    type: array
+    items: {enum: [T01, T02, T03, sand]}
+    minItems: 1
+    uniqueItems: true
+  settings:
+    type: object
+    required: [name, particles, seed, time_scale, cycles, monotonic_max_strain, series_every,
+               max_steps, cycles_used_from, threads, render_width, validation, resources]
+    additionalProperties: false
+    properties:
+      name: {type: string}
+      description: {type: string}
+      particles: {type: integer, minimum: 50, maximum: 1000000}
+      seed: {type: integer, minimum: 0}
+      time_scale:
+        type: object
+        required: [monotonic, cyclic]
+        additionalProperties: false
+        properties:
+          monotonic: {type: number, minimum: 1}
+          cyclic: {type: number, minimum: 1}
+      cycles:
+        type: object
+        required: [mhbs, sand]
+        additionalProperties: false
+        properties:
+          mhbs: {type: integer, minimum: 1}
+          sand: {type: integer, minimum: 1}
+      monotonic_max_strain: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+      series_every:
+        type: object
+        required: [preparation, monotonic, cyclic]
+        additionalProperties: false
+        properties:
+          preparation: {type: integer, minimum: 1}
+          monotonic: {type: integer, minimum: 1}
+          cyclic: {type: integer, minimum: 1}
+      max_steps:
+        type: object
+        required: [preparation, shear]
+        additionalProperties: false
+        properties:
+          preparation: {type: integer, minimum: 1}
+          shear: {type: integer, minimum: 1}
+      cycles_used_from: {type: integer, minimum: 1}
+      threads: {type: integer, minimum: 1}
+      render_width: {type: integer, minimum: 64, maximum: 16384}
+      validation:
+        type: object
+        required: [settling_reynolds, terzaghi_seed]
+        properties:
+          settling_reynolds: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
+          terzaghi_seed: {type: integer, minimum: 0}
+      resources:
+        type: object
+        required: [mem_mb, runtime_min]
+        properties:
+          mem_mb: {type: integer, minimum: 100}
+          runtime_min: {type: integer, minimum: 1}
+  study:
+    type: object
+    required: [materials, damping, fluid, mh, bonding, specimen, loading, grid]
+    properties:
+      specimen:
+        type: object
+        required: [diameter, ucm, generation_friction, preparation_damping, activation_stress]
+      loading:
+        type: object
+        required: [strain_rate, q_cyc_fraction, monotonic_drainage, liquefaction_strain,
+                   liquefaction_p_ratio]
+        properties:
+          strain_rate: {type: number, exclusiveMinimum: 0}
+          q_cyc_fraction: {type: number, exclusiveMinimum: 0, maximum: 1}
+          monotonic_drainage: {enum: [drained, undrained]}
+      grid:
+        type: object
+        required: [x, y]
+        properties:
+          x: {type: integer, minimum: 1}
+          y: {type: integer, minimum: 1}
+  series_defs:
+    type: object
+    properties:
+      T01: {$ref: "#/definitions/mhbs_series"}
+      T02: {$ref: "#/definitions/mhbs_series"}
+      T03: {$ref: "#/definitions/mhbs_series"}
+      sand:
+        type: object
+        required: [series, monotonic_sigma_c_MPa, cyclic_sigma_c_MPa]
+        properties:
+          monotonic_sigma_c_MPa: {type: array, items: {type: number, exclusiveMinimum: 0}}
+          cyclic_sigma_c_MPa: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
+definitions:
+  mhbs_series:
+    type: object
+    required: [series, vary, T_K, S_MH, sigma_c_MPa]
+    properties:
+      series: {type: string}
+      title: {type: string}
+      vary: {enum: [T_K, S_MH, sigma_c_MPa]}
+      figures: {type: array, items: {type: string}}
+      T_K: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
+      S_MH: {type: array, items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}, minItems: 1}
+      sigma_c_MPa: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
