@@ -1,0 +1,101 @@
+#!/usr/bin/python3
+"""Determinism (issue 10, item 5): the same scene and seed give bitwise-identical results with 1
+and 2 threads (OMP_NUM_THREADS and --threads). Compared: every dataset (dtype, shape, bytes) and
+every attribute of every object, /summary included, except /provenance (code version, host, start
+time, threads) and /summary@wall_s (the wall-clock time of the run).
+
+Scenes (small, so that the test takes seconds): the shared 400-disk stability specimen, bonded
+in place (S_MH 25 %) and cycled undrained at CSR 0.3 for a simulated 4 ms (~8000 steps, bonds,
+dashpots, rolling resistance, the servo and the undrained fluid all active), once with the lumped
+pore fluid and once with the gridded one (fluid.mode: grid).
+usage: determinism.py MHDEM WORKDIR SPECIMEN.h5"""
+import os
+import subprocess
+import sys
+import time
+
+import h5py
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from hard_cases import BONDED, activate, cyclic, mh  # noqa: E402
+
+SKIP_ATTRS = {("/summary", "wall_s")}
+
+
+def scene(specimen, mode):
+    with h5py.File(specimen, "r") as f:
+        key = str(int(f["snapshots"].attrs["count"]) - 1)
+        left, right, bottom, top = f["snapshots"][key]["walls/position"][()]
+    return (f"name: det_{mode}\nseed: 11\n" + BONDED + mh()
+            + f"fluid: {{mode: {mode}, pressure: 1.0e7}}\n"
+            f"particles: {{source: snapshot, file: {specimen}, snapshot: {key}}}\n"
+            f"walls: {{x_min: {left!r}, x_max: {right!r}, y_min: {bottom!r}, y_max: {top!r}}}\n"
+            "stages:\n" + activate(0.25)
+            + cyclic(1, stress=2.0e5, end="{cycles: 1, duration: 4.0e-3, liquefaction: false}")
+            + "outputs: {series_every: 20, snapshot_every: 2000, record: [energy, bond_rates]}\n")
+
+
+def run(mhdem, work, name, text, threads):
+    scene = os.path.join(work, name + ".yaml")
+    with open(scene, "w") as f:
+        f.write(text)
+    out = os.path.join(work, f"{name}_t{threads}.h5")
+    start = time.monotonic()
+    subprocess.run([mhdem, "run", scene, "-o", out, "--quiet", "--threads", str(threads)],
+                   check=True, env=dict(os.environ, OMP_NUM_THREADS=str(threads), OMP_WAIT_POLICY="PASSIVE"))
+    return out, time.monotonic() - start
+
+
+def contents(path):
+    """{object path: (kind, bytes-comparable value)} for every dataset and attribute."""
+    items = {}
+    with h5py.File(path, "r") as f:
+        def attrs(name, obj):
+            for k, v in obj.attrs.items():
+                if (name, k) in SKIP_ATTRS:
+                    continue
+                items[f"{name}@{k}"] = repr(v) if not isinstance(v, np.ndarray) else \
+                    (v.dtype.str, v.shape, v.tobytes())
+
+        def visit(name, obj):
+            full = "/" + name
+            if full == "/provenance" or full.startswith("/provenance/"):
+                return
+            if isinstance(obj, h5py.Dataset):
+                v = obj[()]
+                items[full] = (obj.dtype.str, obj.shape,
+                               v.tobytes() if isinstance(v, np.ndarray) else repr(v))
+            attrs(full, obj)
+        attrs("/", f)
+        f.visititems(visit)
+    return items
+
+
+def compare(a, b):
+    ca, cb = contents(a), contents(b)
+    assert ca.keys() == cb.keys(), f"different objects: {sorted(ca.keys() ^ cb.keys())[:10]}"
+    differ = [k for k in ca if ca[k] != cb[k]]
+    assert not differ, f"{a} vs {b}: {len(differ)} objects differ, e.g. {differ[:8]}"
+    return len(ca)
+
+
+def main(mhdem, work, specimen):
+    os.makedirs(work, exist_ok=True)
+    for name, text in (("det_lumped", scene(specimen, "lumped")), ("det_grid", scene(specimen, "grid"))):
+        one, t1 = run(mhdem, work, name, text, 1)
+        two, t2 = run(mhdem, work, name, text, 2)
+        n = compare(one, two)
+        with h5py.File(one, "r") as f:
+            steps = int(f["summary"].attrs["steps"])
+            bonds = int(f["summary"].attrs.get("bond_count", 0))
+            snaps = int(f["snapshots"].attrs["count"])
+        assert steps >= 2000 and bonds > 0 and snaps >= 3, (steps, bonds, snaps)
+        print(f"{name}: {n} datasets and attributes bitwise identical with 1 and 2 threads "
+              f"({steps} steps, {bonds} bonds, {snaps} snapshots; {t1:.1f} s and {t2:.1f} s): ok")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 4:
+        raise SystemExit(__doc__)
+    main(*sys.argv[1:])

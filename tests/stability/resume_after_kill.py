@@ -1,0 +1,98 @@
+#!/usr/bin/python3
+"""Interruptions lose nothing (issue 10, item 4): `mhdem run --checkpoint-every N` killed with
+SIGKILL at a random moment (seeded) after its first checkpoint, then `mhdem run --resume`, gives
+an OUT.h5 whose datasets and attributes are bitwise those of an uninterrupted run (except
+/provenance and /summary@wall_s). Also: --resume without a checkpoint starts over (one line), a
+checkpoint of another config is refused (exit 2, one line), and an unwritable output folder is a
+one-line error that leaves no file.
+usage: resume_after_kill.py MHDEM WORKDIR SCENE.yaml [--set ...]..."""
+import os
+import random
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+import h5py
+import numpy as np
+
+SKIP_ATTRS = {("/summary", "wall_s")}
+
+
+def collect(path):
+    out = {}
+    with h5py.File(path, "r") as f:
+        def visit(name, obj):
+            if name.startswith("provenance"):
+                return
+            for k, v in obj.attrs.items():
+                if ("/" + name, k) not in SKIP_ATTRS:
+                    out[("attr", name, k)] = np.asarray(v).tobytes()
+            if isinstance(obj, h5py.Dataset):
+                out[("data", name)] = (obj.dtype.str, obj.shape, obj[()].tobytes()
+                                       if obj.shape != () else np.asarray(obj[()]).tobytes())
+        f.visititems(visit)
+        for k, v in f["/"].attrs.items():
+            out[("attr", "/", k)] = np.asarray(v).tobytes()
+        for k, v in f["summary"].attrs.items():
+            if ("/summary", k) not in SKIP_ATTRS:
+                out[("attr", "summary", k)] = np.asarray(v).tobytes()
+    return out
+
+
+def main():
+    mhdem, work, scene = sys.argv[1:4]
+    extra = sys.argv[4:]
+    every = "400"
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    ref = os.path.join(work, "ref.h5")
+    base = [mhdem, "run", scene, "--quiet", "--checkpoint-every", every] + extra
+    subprocess.run(base + ["-o", ref], check=True)
+    out = os.path.join(work, "out.h5")
+    ckpt = out + ".ckpt"
+    rng = random.Random(20240610)
+    p = subprocess.Popen(base + ["-o", out])
+    while not os.path.exists(ckpt):
+        if p.poll() is not None:
+            sys.exit("run ended before its first checkpoint: lower --checkpoint-every")
+        time.sleep(0.01)
+    time.sleep(rng.uniform(0.0, 1.0))
+    if p.poll() is None:
+        p.send_signal(signal.SIGKILL)
+        p.wait()
+        assert not os.path.exists(out), "a killed run left OUT.h5"
+        print("killed after the first checkpoint")
+    r = subprocess.run(base + ["-o", out, "--resume"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    a, b = collect(ref), collect(out)
+    assert a.keys() == b.keys(), sorted(set(a) ^ set(b))[:10]
+    bad = [k for k in a if a[k] != b[k]]
+    assert not bad, f"differ: {bad[:10]}"
+    assert not os.path.exists(ckpt), "checkpoint not removed after the run completed"
+    print(f"resumed run bitwise identical ({len(a)} datasets and attributes)")
+    # --resume without a checkpoint: starts from the beginning.
+    r = subprocess.run(base + ["-o", os.path.join(work, "fresh.h5"), "--resume"],
+                       capture_output=True, text=True)
+    assert r.returncode == 0 and collect(os.path.join(work, "fresh.h5")) == a, r.stderr
+    # A checkpoint of another config: exit 2, one line.
+    p = subprocess.Popen(base + ["-o", out])
+    while not os.path.exists(ckpt) and p.poll() is None:
+        time.sleep(0.01)
+    p.send_signal(signal.SIGKILL)
+    p.wait()
+    r = subprocess.run(base + ["-o", out, "--resume", "--set", "seed=99"],
+                       capture_output=True, text=True)
+    assert r.returncode == 2 and r.stderr.count("\n") == 1 and "different config" in r.stderr, \
+        (r.returncode, r.stderr)
+    # Unwritable output folder: one line, no file.
+    r = subprocess.run(base + ["-o", os.path.join(work, "missing", "x.h5")],
+                       capture_output=True, text=True)
+    assert r.returncode != 0 and r.stderr.strip().count("\n") == 0, r.stderr
+    assert not os.path.exists(os.path.join(work, "missing"))
+    print("ok")
+
+
+if __name__ == "__main__":
+    main()
