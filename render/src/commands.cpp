@@ -67,7 +67,11 @@ void title_lines(Canvas& c, const Layout& l, const std::vector<std::string>& lin
   double y = c.height() - 14 * l.s;
   for (size_t k = 0; k < lines.size(); ++k) {
     if (lines[k].empty()) continue;
-    c.text(lines[k], l.margin, y, (k == 0 ? 36 : 29) * l.s, 0, 2, k == 0);
+    // Shrunk to fit the width: Arial's mean advance is about 0.55 of the font size (0.6 bold).
+    const double nominal = (k == 0 ? 36 : 29) * l.s;
+    const double fit = (c.width() - 2.0 * l.margin) /
+                       ((k == 0 ? 0.6 : 0.55) * static_cast<double>(lines[k].size()));
+    c.text(lines[k], l.margin, y, std::min(nominal, fit), 0, 2, k == 0);
     y -= 44 * l.s;
   }
 }
