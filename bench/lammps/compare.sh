@@ -15,7 +15,7 @@ while (($#)); do
 done
 command -v lmp >/dev/null || { echo "bench/lammps/compare.sh: lmp not found (install the Debian package lammps)" >&2; exit 2; }
 py=/usr/bin/python3
-bin="${MHDEM_BUILD_DIR:-$root/build}/bin/mhdem"
+bin="${MHDEM_BIN:-${MHDEM_BUILD_DIR:-$root/build}/bin/mhdem}"
 work="${MHDEM_BUILD_DIR:-$root/build}/bench"
 mkdir -p "$work/lammps"
 [ -f "$work/pack6000.h5" ] || "$root/scripts/bench" --case dense6000 --threads 1 --steps 10 >/dev/null
