@@ -51,13 +51,20 @@ int main(int argc, char** argv) {
     const std::string arg = argv[a];
     if (a + 1 >= argc) return usage();
     const std::string value = argv[++a];
-    if (arg == "--temperatures") temperatures = parse_list(value);
-    else if (arg == "--rates-min") rate_min = std::stod(value);
-    else if (arg == "--rates-max") rate_max = std::stod(value);
-    else if (arg == "--points") points = std::stoi(value);
-    else if (arg == "--water-pressure") water_pressure = std::stod(value);
-    else if (arg == "--set") overrides.push_back(value);
-    else return usage();
+    if (arg == "--temperatures")
+      temperatures = parse_list(value);
+    else if (arg == "--rates-min")
+      rate_min = std::stod(value);
+    else if (arg == "--rates-max")
+      rate_max = std::stod(value);
+    else if (arg == "--points")
+      points = std::stoi(value);
+    else if (arg == "--water-pressure")
+      water_pressure = std::stod(value);
+    else if (arg == "--set")
+      overrides.push_back(value);
+    else
+      return usage();
   }
   if (points < 2 || !(rate_min > 0.0) || !(rate_max > rate_min)) return usage();
   try {

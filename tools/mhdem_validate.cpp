@@ -30,14 +30,17 @@ int main(int argc, char** argv) {
     const std::string arg = argv[a];
     if (a + 1 >= argc) return usage();
     const std::string value = argv[++a];
-    if (arg == "-o") out = value;
+    if (arg == "-o")
+      out = value;
     else if (arg == "--reynolds") {
       reynolds.clear();
       std::stringstream in(value);
       std::string item;
       while (std::getline(in, item, ',')) reynolds.push_back(std::stod(item));
-    } else if (arg == "--seed") seed = static_cast<unsigned>(std::stoul(value));
-    else return usage();
+    } else if (arg == "--seed")
+      seed = static_cast<unsigned>(std::stoul(value));
+    else
+      return usage();
   }
   if (out.empty()) return usage();
   try {
@@ -47,8 +50,10 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "mhdem-validate: %s: cannot write\n", tmp.c_str());
       return 2;
     }
-    if (what == "settling") mhdem::tools::write_settling(f, reynolds);
-    else if (what == "terzaghi") mhdem::tools::write_terzaghi(f, seed);
+    if (what == "settling")
+      mhdem::tools::write_settling(f, reynolds);
+    else if (what == "terzaghi")
+      mhdem::tools::write_terzaghi(f, seed);
     else {
       std::fclose(f);
       return usage();

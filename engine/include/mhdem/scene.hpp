@@ -206,8 +206,8 @@ struct RequestedSnapshot {
 };
 
 struct Outputs {
-  std::int64_t series_every = 100; // steps between series rows
-  std::int64_t snapshot_every = 0; // steps between snapshots; 0 = none periodic
+  std::int64_t series_every = 100;   // steps between series rows
+  std::int64_t snapshot_every = 0;   // steps between snapshots; 0 = none periodic
   std::int64_t checkpoint_every = 0; // steps between checkpoints (mhdem run); 0 = none
   bool snapshot_at_stage_end = true;
   bool snapshot_at_start = true;

@@ -38,7 +38,9 @@ std::vector<SeriesChannel> RecorderSet::channels() const {
     c.push_back({"energy_slip", "J", "work dissipated in Coulomb sliding and rolling slip"});
     c.push_back({"energy_bond_breakage", "J", "elastic energy held by bonds when they broke"});
     c.push_back({"boundary_work", "J", "work done by the walls on the disks"});
-    c.push_back({"fluid_work", "J", "work done by the pore fluid on the disks (drag, pressure gradient, boundary pressure)"});
+    c.push_back(
+        {"fluid_work", "J",
+         "work done by the pore fluid on the disks (drag, pressure gradient, boundary pressure)"});
     c.push_back({"energy_normal_hysteresis", "J", "energy lost in the normal spring hysteresis"});
   }
   return c;
