@@ -13,3 +13,17 @@ threads: 1
 render_width: 1600
 validation: {settling_reynolds: [0.1, 10, 500], terzaghi_seed: 7}
 resources: {mem_mb: 4000, runtime_min: 600}
+# The accuracy_cost sweep (issue 9, docs/accuracy.md) around this profile's settings. Each knob's
+# list runs from its most accurate value to its least accurate one; the reference takes the
+# first value of every list.
+accuracy:
+  cycles: 5
+  q_cyc_fraction: 0.8333333333333334   # q_cyc,MHBS = 5/6 q_f,MHBS (physics.md §7.3)
+  floor_perturbation: 1.0e-3           # the chaos floor: the base with its time step 0.1 % longer
+  base: {time_scale: 1000, safety: 0.2, particles: 6000, fluid: lumped, coupling: 1}
+  knobs:
+    time_scale: [100, 316.228, 1000, 3162.28, 10000]
+    safety: [0.1, 0.2, 0.4]
+    particles: [12000, 6000, 3000, 1500]
+    fluid: [grid30x60, grid15x30, lumped]
+    coupling: [1, 10, 100]

@@ -14,3 +14,18 @@ threads: 1                     # OpenMP threads per run (snakemake runs --cores 
 render_width: 1600
 validation: {settling_reynolds: [0.1, 10, 500], terzaghi_seed: 7}
 resources: {mem_mb: 1000, runtime_min: 30}
+# The accuracy_cost sweep (docs/accuracy.md), small: two values per knob around the profile's
+# settings. Each knob's list runs from its most accurate value to its least accurate one; the
+# reference takes the first value of every list.
+accuracy:
+  cycles: 2
+  q_cyc_fraction: 0.4          # of q_f,MHBS (docs/accuracy.md: at 5/6 the 300-disk sample fails in cycle 1,
+                               # at 0.5 it sits on a bond-breakage tipping point)
+  floor_perturbation: 1.0e-3   # the chaos floor: the base with its time step 0.1 % longer
+  base: {time_scale: 1000, safety: 0.2, particles: 300, fluid: lumped, coupling: 1}
+  knobs:
+    time_scale: [1000, 3000]
+    safety: [0.1, 0.2]
+    particles: [600, 300]
+    fluid: [grid5x10, lumped]
+    coupling: [1, 10]

@@ -44,7 +44,7 @@ commands:
 
 constexpr const char* kRunHelp =
     R"(usage: mhdem run SCENE [-o OUT.h5] [--set key.path=value]... [--threads N] [--quiet]
-                 [--checkpoint-every N] [--resume]
+                 [--checkpoint-every N] [--resume] [--timings]
 
 Runs every stage of SCENE and writes OUT.h5 (default: <scene name>.h5 in the current
 folder). The file is written as OUT.h5.partial and renamed when the run completes.
@@ -55,6 +55,9 @@ folder). The file is written as OUT.h5.partial and renamed when the run complete
   --checkpoint-every N  write OUT.h5.ckpt every N steps (= --set outputs.checkpoint_every=N)
   --resume              continue from OUT.h5.ckpt if present (same scene, config and mhdem
                         version); the result is bitwise the one of an uninterrupted run
+  --timings             print the wall time spent in each part of the step (neighbours,
+                        contacts, bonds, fluid, integration, recorders, output, control) and
+                        store it as /summary@timing_<part>_s; the results are unchanged
 )";
 
 constexpr const char* kCheckHelp = R"(usage: mhdem check SCENE [--set key.path=value]...
@@ -82,7 +85,7 @@ struct Options {
   int threads = 1;
   long long steps = 2000;
   long long checkpoint_every = -1; // -1: as the scene says
-  bool quiet = false, help = false, resume = false;
+  bool quiet = false, help = false, resume = false, timings = false;
 };
 
 [[noreturn]] void usage_error(const std::string& msg) {
@@ -129,6 +132,8 @@ Options parse(int argc, char** argv) {
       o.checkpoint_every = parse_count(a, value(), 0);
     else if (a == "--resume")
       o.resume = true;
+    else if (a == "--timings")
+      o.timings = true;
     else if (a == "--version") {
       std::printf("mhdem %s\n", kVersion);
       std::exit(0);
@@ -164,6 +169,30 @@ std::string command_line(int argc, char** argv) {
     s += argv[k];
   }
   return s;
+}
+
+// User + system time of every thread of the process so far [s].
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// The --timings table on stdout and as /summary@timing_<part>_s (+ timing_total_s, the sum).
+void report_timings(const mhdem::StepTimings& t, long long steps, double wall,
+                    mhdem::io::Hdf5Writer& writer) {
+  std::printf("timings: %lld steps, %.3f s wall, %.3g s per step\n", steps, wall,
+              steps > 0 ? wall / static_cast<double>(steps) : 0.0);
+  for (std::size_t k = 0; k < mhdem::kStepPhaseNames.size(); ++k) {
+    const auto phase = static_cast<mhdem::StepPhase>(k);
+    const std::string name(mhdem::kStepPhaseNames[k]);
+    std::printf("  %-12s %10.3f s %6.1f %%\n", name.c_str(), t.seconds(phase),
+                wall > 0.0 ? 100.0 * t.seconds(phase) / wall : 0.0);
+    writer.set_summary("timing_" + name + "_s", t.seconds(phase));
+  }
+  std::printf("  %-12s %10.3f s %6.1f %%\n", "(total)", t.total(),
+              wall > 0.0 ? 100.0 * t.total() / wall : 0.0);
+  writer.set_summary("timing_total_s", t.total());
 }
 
 int cmd_check(const Options& o) {
@@ -221,11 +250,15 @@ int cmd_run(const Options& o, int argc, char** argv) {
     if (!o.quiet) std::fprintf(stderr, "mhdem: resuming from %s\n", ckpt.c_str());
   }
   mhdem::Progress progress(!o.quiet);
+  const double cpu0 = process_cpu_seconds();
   const auto start = std::chrono::steady_clock::now();
+  if (o.timings) run.simulation->timings.enable();
   mhdem::run_stages(scene, *run.simulation, sink, progress, checkpoints);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   writer.set_summary("wall_s", wall);
+  writer.set_summary("cpu_s", process_cpu_seconds() - cpu0);
+  if (o.timings) report_timings(run.simulation->timings, run.simulation->step_count, wall, writer);
   writer.finish();
   // OUT.h5 is complete: the checkpoint of this run is no longer needed.
   std::error_code ec;

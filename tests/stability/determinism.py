@@ -2,7 +2,7 @@
 """Determinism (issue 10, item 5): the same scene and seed give bitwise-identical results with 1
 and 2 threads (OMP_NUM_THREADS and --threads). Compared: every dataset (dtype, shape, bytes) and
 every attribute of every object, /summary included, except /provenance (code version, host, start
-time, threads) and /summary@wall_s (the wall-clock time of the run).
+time, threads) and the run's clock readings in /summary (wall_s, cpu_s, timing_*).
 
 Scenes (small, so that the test takes seconds): the shared 400-disk stability specimen, bonded
 in place (S_MH 25 %) and cycled undrained at CSR 0.3 for a simulated 4 ms (~8000 steps, bonds,
@@ -15,13 +15,12 @@ import sys
 import time
 
 import h5py
-import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from hard_cases import BONDED, activate, cyclic, mh  # noqa: E402
 
-SKIP_ATTRS = {("/summary", "wall_s")}
-
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from h5_contents import compare  # noqa: E402
 
 def scene(specimen, mode):
     with h5py.File(specimen, "r") as f:
@@ -45,39 +44,6 @@ def run(mhdem, work, name, text, threads):
     subprocess.run([mhdem, "run", scene, "-o", out, "--quiet", "--threads", str(threads)],
                    check=True, env=dict(os.environ, OMP_NUM_THREADS=str(threads), OMP_WAIT_POLICY="PASSIVE"))
     return out, time.monotonic() - start
-
-
-def contents(path):
-    """{object path: (kind, bytes-comparable value)} for every dataset and attribute."""
-    items = {}
-    with h5py.File(path, "r") as f:
-        def attrs(name, obj):
-            for k, v in obj.attrs.items():
-                if (name, k) in SKIP_ATTRS:
-                    continue
-                items[f"{name}@{k}"] = repr(v) if not isinstance(v, np.ndarray) else \
-                    (v.dtype.str, v.shape, v.tobytes())
-
-        def visit(name, obj):
-            full = "/" + name
-            if full == "/provenance" or full.startswith("/provenance/"):
-                return
-            if isinstance(obj, h5py.Dataset):
-                v = obj[()]
-                items[full] = (obj.dtype.str, obj.shape,
-                               v.tobytes() if isinstance(v, np.ndarray) else repr(v))
-            attrs(full, obj)
-        attrs("/", f)
-        f.visititems(visit)
-    return items
-
-
-def compare(a, b):
-    ca, cb = contents(a), contents(b)
-    assert ca.keys() == cb.keys(), f"different objects: {sorted(ca.keys() ^ cb.keys())[:10]}"
-    differ = [k for k in ca if ca[k] != cb[k]]
-    assert not differ, f"{a} vs {b}: {len(differ)} objects differ, e.g. {differ[:8]}"
-    return len(ca)
 
 
 def main(mhdem, work, specimen):

@@ -2,8 +2,8 @@
 """Interruptions lose nothing (issue 10, item 4): `mhdem run --checkpoint-every N` killed with
 SIGKILL at a random moment (seeded) after its first checkpoint, then `mhdem run --resume`, gives
 an OUT.h5 whose datasets and attributes are bitwise those of an uninterrupted run (except
-/provenance and /summary@wall_s). Also: --resume without a checkpoint starts over (one line), a
-checkpoint of another config is refused (exit 2, one line), and an unwritable output folder is a
+/provenance and the clock readings wall_s, cpu_s, timing_* in /summary). Also: --resume without
+a checkpoint starts over (one line), a checkpoint of another config is refused (exit 2, one line), and an unwritable output folder is a
 one-line error that leaves no file.
 usage: resume_after_kill.py MHDEM WORKDIR SCENE.yaml [--set ...]..."""
 import os
@@ -14,31 +14,8 @@ import subprocess
 import sys
 import time
 
-import h5py
-import numpy as np
-
-SKIP_ATTRS = {("/summary", "wall_s")}
-
-
-def collect(path):
-    out = {}
-    with h5py.File(path, "r") as f:
-        def visit(name, obj):
-            if name.startswith("provenance"):
-                return
-            for k, v in obj.attrs.items():
-                if ("/" + name, k) not in SKIP_ATTRS:
-                    out[("attr", name, k)] = np.asarray(v).tobytes()
-            if isinstance(obj, h5py.Dataset):
-                out[("data", name)] = (obj.dtype.str, obj.shape, obj[()].tobytes()
-                                       if obj.shape != () else np.asarray(obj[()]).tobytes())
-        f.visititems(visit)
-        for k, v in f["/"].attrs.items():
-            out[("attr", "/", k)] = np.asarray(v).tobytes()
-        for k, v in f["summary"].attrs.items():
-            if ("/summary", k) not in SKIP_ATTRS:
-                out[("attr", "summary", k)] = np.asarray(v).tobytes()
-    return out
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from h5_contents import contents as collect  # noqa: E402
 
 
 def main():

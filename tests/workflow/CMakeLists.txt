@@ -70,3 +70,21 @@ add_test(NAME workflow_smoke_outputs
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_workflow.py outputs ${PROJECT_SOURCE_DIR} smoke)
 set_tests_properties(workflow_smoke_outputs PROPERTIES LABELS workflow_smoke TIMEOUT 300
   FIXTURES_REQUIRED workflow_smoke)
+
+# The accuracy_cost sweep (issue 9): the paper profile's dry run lists every run (quick), and the
+# smoke variant (two values per knob, ~8 runs of 300-600 disks) runs after the smoke profile,
+# whose specimen and base-case monotonic test it shares; its CSV and figure are then checked,
+# with the monotone error trends.
+add_test(NAME workflow_accuracy_paper_dry_run
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_accuracy.py dryrun ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR} paper)
+set_tests_properties(workflow_accuracy_paper_dry_run PROPERTIES LABELS workflow TIMEOUT 300)
+add_test(NAME workflow_smoke_accuracy_run
+  COMMAND /usr/bin/snakemake accuracy_cost --cores 2 --keep-going --rerun-incomplete
+          --config profile=smoke build_dir=${CMAKE_BINARY_DIR}
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(workflow_smoke_accuracy_run PROPERTIES LABELS workflow_smoke TIMEOUT 2700
+  RUN_SERIAL TRUE FIXTURES_REQUIRED workflow_smoke FIXTURES_SETUP workflow_accuracy)
+add_test(NAME workflow_smoke_accuracy_outputs
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_accuracy.py outputs ${PROJECT_SOURCE_DIR} smoke)
+set_tests_properties(workflow_smoke_accuracy_outputs PROPERTIES LABELS workflow_smoke TIMEOUT 300
+  FIXTURES_REQUIRED workflow_accuracy)

@@ -147,3 +147,35 @@ def qf_source(w):
 
 def series_inputs(series):
     return {"runs": series_runs(series) if series in config["series_defs"] else []}
+
+
+# --- the accuracy_cost sweep (rules/accuracy.smk, docs/accuracy.md) ---------------------------
+ACC = SET["accuracy"]
+KNOBS = ["time_scale", "safety", "particles", "fluid", "coupling"]
+
+
+def acc_run_id(v):
+    return (f"n{int(v['particles'])}_ts{lab(v['time_scale'])}_sf{lab(v['safety'])}_"
+            f"{v['fluid']}_c{int(v['coupling'])}")
+
+
+def acc_variants():
+    """[(knob, value, settings)]: the base under each knob value, the reference, the floor."""
+    base = dict(ACC["base"])
+    rows = [("base", "", base),
+            ("reference", "", {k: ACC["knobs"][k][0] for k in KNOBS})]
+    for k in KNOBS:
+        rows += [(k, str(x), dict(base, **{k: x})) for x in ACC["knobs"][k]]
+    floor = dict(base, safety=float(base["safety"]) * (1.0 + float(ACC["floor_perturbation"])))
+    rows.append(("floor", "", floor))
+    return rows
+
+
+ACC_ROWS = acc_variants()
+ACC_RUNS = sorted({acc_run_id(v) for _, _, v in ACC_ROWS})
+ACC_TABLE = ";".join(f"{k}|{x}|{acc_run_id(v)}" for k, x, v in ACC_ROWS)
+
+
+def acc_specimen(n):
+    n = int(n)
+    return f"{RES}/specimen.h5" if n == int(SET["particles"]) else f"{RES}/accuracy/specimen_n{n}.h5"

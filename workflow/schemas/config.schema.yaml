@@ -16,7 +16,8 @@ properties:
   settings:
     type: object
     required: [name, particles, seed, time_scale, cycles, monotonic_max_strain, series_every,
-               max_steps, cycles_used_from, threads, render_width, validation, resources]
+               max_steps, cycles_used_from, threads, render_width, validation, resources,
+               accuracy]
     additionalProperties: false
     properties:
       name: {type: string}
@@ -68,6 +69,26 @@ properties:
         properties:
           mem_mb: {type: integer, minimum: 100}
           runtime_min: {type: integer, minimum: 1}
+      accuracy:
+        description: the accuracy_cost sweep; each knob list from most to least accurate
+        type: object
+        required: [cycles, q_cyc_fraction, floor_perturbation, base, knobs]
+        additionalProperties: false
+        properties:
+          cycles: {type: integer, minimum: 1}
+          q_cyc_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+          floor_perturbation: {type: number, exclusiveMinimum: 0, maximum: 0.01}
+          base: {$ref: "#/definitions/knob_values"}
+          knobs:
+            type: object
+            required: [time_scale, safety, particles, fluid, coupling]
+            additionalProperties: false
+            properties:
+              time_scale: {type: array, minItems: 2, items: {type: number, minimum: 1}}
+              safety: {type: array, minItems: 2, items: {type: number, exclusiveMinimum: 0, maximum: 1}}
+              particles: {type: array, minItems: 2, items: {type: integer, minimum: 50}}
+              fluid: {type: array, minItems: 2, items: {type: string, pattern: "^(lumped|grid[0-9]+x[0-9]+)$"}}
+              coupling: {type: array, minItems: 2, items: {type: integer, minimum: 1}}
   study:
     type: object
     required: [materials, damping, fluid, mh, bonding, specimen, loading, grid]
@@ -113,3 +134,13 @@ definitions:
       T_K: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
       S_MH: {type: array, items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}, minItems: 1}
       sigma_c_MPa: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
+  knob_values:
+    type: object
+    required: [time_scale, safety, particles, fluid, coupling]
+    additionalProperties: false
+    properties:
+      time_scale: {type: number, minimum: 1}
+      safety: {type: number, exclusiveMinimum: 0, maximum: 1}
+      particles: {type: integer, minimum: 50}
+      fluid: {type: string, pattern: "^(lumped|grid[0-9]+x[0-9]+)$"}
+      coupling: {type: integer, minimum: 1}

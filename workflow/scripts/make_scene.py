@@ -6,6 +6,10 @@ KIND: specimen | sand_consolidate | sand_monotonic | sand_cyclic | mhbs_monotoni
       | material
 options: --source H5 (snapshot source: the end of its last stage), --qf-from H5, --T K, --S frac,
          --sigma MPa, --record a,b (outputs.record, schema v2), --name NAME
+numerical knobs (the accuracy_cost sweep, docs/accuracy.md; default: the profile's / study's):
+         --particles N, --time-scale X (the shear stage's), --safety X (time_step.safety),
+         --fluid lumped|gridNXxNY (fluid.mode and grid cells), --coupling N, --cycles N,
+         --q-cyc-fraction F
 The physics stays in the engine: this only writes keys of docs/configs.md."""
 import argparse
 import copy
@@ -49,6 +53,19 @@ def snapshot_source(path):
             {"x_min": left, "x_max": right, "y_min": bottom, "y_max": top})
 
 
+def fluid_block(study_fluid, model, coupling):
+    """The study's fluid block, with the sweep's fluid model (lumped | gridNXxNY) and coupling."""
+    fluid = dict(study_fluid)
+    if model and model != "lumped":
+        if not model.startswith("grid") or "x" not in model:
+            raise SystemExit(f"make_scene: --fluid: expected lumped or gridNXxNY, got {model}")
+        nx, ny = (int(v) for v in model[4:].split("x"))
+        fluid.update(mode="grid", grid={"cells": {"x": nx, "y": ny}})
+    if coupling:
+        fluid["coupling_interval"] = coupling
+    return fluid
+
+
 def main(argv):
     ap = argparse.ArgumentParser()
     ap.add_argument("kind")
@@ -62,6 +79,13 @@ def main(argv):
     ap.add_argument("--sigma", type=float, help="sigma'_c [MPa]")
     ap.add_argument("--record", default="")
     ap.add_argument("--name")
+    ap.add_argument("--particles", type=int)
+    ap.add_argument("--time-scale", type=float)
+    ap.add_argument("--safety", type=float)
+    ap.add_argument("--fluid")
+    ap.add_argument("--coupling", type=int)
+    ap.add_argument("--cycles", type=int)
+    ap.add_argument("--q-cyc-fraction", type=float)
     a = ap.parse_args(argv)
     study, prof = load(a.study), load(a.profile)
     stages_t = load(os.path.join(TEMPLATES, "stages.yaml"))
@@ -72,7 +96,7 @@ def main(argv):
         "UCM": sp["ucm"], "GENERATION_FRICTION": sp["generation_friction"],
         "DAMPING": sp["preparation_damping"], "MAX_PREP": prof["max_steps"]["preparation"],
         "MAX_SHEAR": prof["max_steps"]["shear"], "STRAIN_RATE": ld["strain_rate"],
-        "Q_CYC_FRACTION": ld["q_cyc_fraction"], "LIQ_STRAIN": ld["liquefaction_strain"],
+        "Q_CYC_FRACTION": a.q_cyc_fraction if a.q_cyc_fraction is not None else ld["q_cyc_fraction"], "LIQ_STRAIN": ld["liquefaction_strain"],
         "LIQ_P_RATIO": ld["liquefaction_p_ratio"], "DRAINAGE": ld["monotonic_drainage"],
         "MAX_STRAIN": prof["monotonic_max_strain"],
         "BONDING": dict(study["bonding"], saturation=a.S) if a.S is not None else None,
@@ -87,13 +111,15 @@ def main(argv):
     scene["seed"] = prof["seed"]
     scene["materials"] = study["materials"]
     scene["damping"] = study["damping"]
-    scene["fluid"] = study["fluid"]
+    scene["fluid"] = fluid_block(study["fluid"], a.fluid, a.coupling)
+    if a.safety is not None:
+        scene["time_step"] = {"mode": "auto", "safety": a.safety}
     bonded = a.kind.startswith("mhbs") or a.kind == "material"
     if bonded:
         scene["effects"] = scene["effects"][:3] + ["bonds"] + scene["effects"][3:]
         scene["mh"] = dict(study["mh"], temperature=a.T)
     if a.kind in ("specimen", "material"):
-        scene["particles"] = {"source": "generate", "count": prof["particles"],
+        scene["particles"] = {"source": "generate", "count": a.particles or prof["particles"],
                               "diameter": sp["diameter"]}
     else:
         scene["particles"], scene["walls"] = snapshot_source(a.source)
@@ -116,11 +142,13 @@ def main(argv):
         else:
             st += [stage("consolidate", name="settle", stress=stress)]
         if a.kind.endswith("monotonic"):
-            st.append(stage("monotonic", stress=stress, time_scale=prof["time_scale"]["monotonic"]))
+            st.append(stage("monotonic", stress=stress,
+                            time_scale=a.time_scale or prof["time_scale"]["monotonic"]))
             scene["outputs"] = {"series_every": every["monotonic"]}
         else:
-            cycles = prof["cycles"]["mhbs" if a.kind.startswith("mhbs") else "sand"]
-            st.append(stage("cyclic", stress=stress, time_scale=prof["time_scale"]["cyclic"],
+            cycles = a.cycles or prof["cycles"]["mhbs" if a.kind.startswith("mhbs") else "sand"]
+            st.append(stage("cyclic", stress=stress,
+                            time_scale=a.time_scale or prof["time_scale"]["cyclic"],
                             q_f_from=os.path.abspath(a.qf_from), cycles=cycles))
             scene["outputs"] = {"series_every": every["cyclic"]}
     else:

@@ -86,7 +86,7 @@ struct PoreFluid {
   FluidMode mode = FluidMode::none;
   BoundaryPressureMode boundary = BoundaryPressureMode::walls;
   double pressure = 10.0e6;  // p0: initial and drained pore pressure [Pa] (Table 1)
-  int coupling_interval = 0; // DEM steps per fluid update; 0 = 10 (lumped) or 1 (grid) (§6.7)
+  int coupling_interval = 0; // DEM steps per fluid update; 0 = the default, 1 (docs/accuracy.md)
   SeawaterParameters eos;
   GridFluidParameters grid;
 };

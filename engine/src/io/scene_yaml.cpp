@@ -1051,7 +1051,7 @@ void Converter::fluid(const Field& f) {
                                                                : BoundaryPressureMode::particles;
   // Unset: every 10 DEM steps (lumped) or every step (grid), physics.md §6.7.
   if (p.coupling_interval == 0 && p.mode != FluidMode::none)
-    p.coupling_interval = p.mode == FluidMode::lumped ? 10 : 1;
+    p.coupling_interval = 1; // every step: a lagged stiff fluid pumps energy in (docs/accuracy.md)
 
   if (auto ef = simulated("eos")) {
     SeawaterParameters& e = p.eos;

@@ -25,15 +25,18 @@ double disks_area(const std::vector<double>& radii) {
   return a;
 }
 
-// Relaxes a stack of layers under a top wall that is driven down to `target_top`.
+// Relaxes a stack of layers under a top wall that is driven down to `target_top`. The run's lap
+// timer goes with the stack, so that generation steps are attributed like any other.
 InitialParticles compact(const Scene& base, const Stage& st, const InitialParticles& disks,
-                         const Box& box, double target_top, std::int64_t& steps) {
+                         const Box& box, double target_top, std::int64_t& steps,
+                         StepTimings& timings) {
   Scene scene = base;
   scene.box = box;
   // The specimen is built dry and unbonded: pore fluid and bonds enter at later stages.
   scene.effects.pore_fluid = false;
   scene.effects.bonds = false;
   Simulation sim(scene, disks);
+  sim.timings = timings;
   sim.set_local_damping(st.local_damping);
   sim.set_friction(std::isnan(st.friction) ? base.particle.friction : st.friction);
   sim.walls.velocity[kTop] = -st.ucm.compaction_speed;
@@ -56,6 +59,7 @@ InitialParticles compact(const Scene& base, const Stage& st, const InitialPartic
     if (k % 50 == 0 && sim.unbalanced_force_ratio() <= st.ucm.layer_unbalanced_force_ratio) break;
   }
   steps += n;
+  timings = sim.timings;
   const Snapshot snap = sim.snapshot("", "");
   InitialParticles out;
   out.x = snap.particles.x;
@@ -106,14 +110,17 @@ UcmReport generate_ucm(const Scene& scene, const Stage& st, Simulation& sim) {
                          std::pow(1.0 - static_cast<double>(layer - 1) / (layers - 1), u.exponent)
                    : 0.0;
     const double target_top = stack_solid * (1.0 + u.void_ratio * (1.0 + under)) / width;
-    stack = compact(scene, st, stack, {0.0, width, 0.0, top + strip}, target_top, report.steps);
+    stack = compact(scene, st, stack, {0.0, width, 0.0, top + strip}, target_top, report.steps,
+                    sim.timings);
     top = target_top;
   }
   Scene final_scene = scene;
   final_scene.box = {0.0, width, 0.0, top};
   const double t = sim.time;
   const std::int64_t steps = sim.step_count;
+  const StepTimings timings = sim.timings; // the run's lap timer outlives the generated state
   sim = Simulation(final_scene, stack);
+  sim.timings = timings;
   sim.time = t;
   sim.step_count = steps + report.steps;
 

@@ -24,9 +24,7 @@ PoreFluidCoupling::PoreFluidCoupling(const Scene& scene, const ParticleSet& part
     , drained_side_pressure_(scene.fluid.grid.drained_pressure)
     , p0_(scene.fluid.pressure)
     , lz_(scene.thickness)
-    , interval_(scene.fluid.coupling_interval > 0     ? scene.fluid.coupling_interval
-                : scene.fluid.mode == FluidMode::grid ? 1
-                                                      : 10)
+    , interval_(scene.fluid.coupling_interval > 0 ? scene.fluid.coupling_interval : 1)
     , eos_(scene.fluid.eos) {
   if (mode_ == FluidMode::lumped) lumped_.emplace(eos_, p0_, (walls.area() - solid_area) * lz_);
   if (mode_ == FluidMode::grid) {

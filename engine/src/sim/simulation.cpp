@@ -180,15 +180,27 @@ void Simulation::compute_forces() {
     for (auto& wc : wall_contacts) wc.work.resize(wc.particle.size());
     for (auto* v : {&bonds.fn_damp, &bonds.fs_damp, &bonds.m_damp}) v->resize(bonds.size());
   }
+  // Each kernel is an omp for with its implicit barrier, so the master's laps see every thread
+  // done.
 #pragma omp parallel
   {
     pipeline_.pair_kernel(args);
-    if (with_bonds) pipeline_.bond_kernel(bond_args);
+    if (with_bonds) {
+#pragma omp master
+      timings.lap(StepPhase::contacts);
+      pipeline_.bond_kernel(bond_args);
+#pragma omp master
+      timings.lap(StepPhase::bonds);
+    }
     pipeline_.gather_kernel(particles, pairs, &bonds); // omp for: implicit barriers before
   }
   pipeline_.wall_kernel(particles, walls, wall_contacts.data(), params_, dt_);
   if (pipeline_.energy) wall_contact_force_ = walls.force;
-  if (with_bonds) handle_bond_breakage();
+  if (with_bonds) {
+    timings.lap(StepPhase::contacts);
+    handle_bond_breakage();
+    timings.lap(StepPhase::bonds);
+  }
 }
 
 void Simulation::handle_bond_breakage() {
@@ -269,9 +281,14 @@ void Simulation::step() {
   bool rebuilt = moved;
   for (int w = 0; w < kWallCount; ++w)
     rebuilt = rebuilt || std::abs(walls.position[w] - wall_at_build_[w]) > 0.5 * skin_;
-  if (rebuilt) rebuild_neighbours();
+  timings.lap(StepPhase::integration);
+  if (rebuilt) {
+    rebuild_neighbours();
+    timings.lap(StepPhase::neighbours);
+  }
   compute_forces();
   if (gravity_on_) add_gravity();
+  timings.lap(StepPhase::contacts);
   if (fluid_) {
     if (pipeline_.energy) {
       fluid_fx_ = p.fx; // copies into kept buffers: the fluid's share is the difference
@@ -284,6 +301,7 @@ void Simulation::step() {
     } else {
       couple_fluid();
     }
+    timings.lap(StepPhase::fluid);
   }
   if (alpha > 0.0 && pipeline_.energy) {
     damping_fx_.resize(p.size());
@@ -321,10 +339,17 @@ void Simulation::step() {
       p.omega[i] += h * p.torque[i] * p.inv_inertia[i];
     }
   }
-  if (pipeline_.energy) account_energy();
+  timings.lap(StepPhase::integration);
+  if (pipeline_.energy) {
+    account_energy();
+    timings.lap(StepPhase::recorders);
+  }
   // The contact network changes between rebuilds only within the skin: re-derive the automatic
   // step there, between two complete steps (velocity Verlet needs one dt per step).
-  if (rebuilt && automatic_) dt_ = automatic_time_step();
+  if (rebuilt && automatic_) {
+    dt_ = automatic_time_step();
+    timings.lap(StepPhase::neighbours);
+  }
 }
 
 // The work of this step's forces F_k over the step, F_k . v_k dt with the full-step velocity v_k

@@ -19,6 +19,7 @@
 #include "mhdem/scene.hpp"
 #include "scene/step_pipeline.hpp"
 #include "sim/pore_fluid_coupling.hpp"
+#include "sim/step_timings.hpp"
 
 namespace mhdem {
 
@@ -35,6 +36,8 @@ public:
   contact::BondStore bonds;
   // Cumulative energy terms; accounted only when the scene records energy (pipeline().energy).
   measure::EnergyLedger energy;
+  // Wall time per part of the step; off unless enabled (mhdem run --timings).
+  StepTimings timings;
 
   // Stress-controlled walls (physics.md §7.2): v = G (sigma_target - sigma) inward,
   // G = alpha A_w / (K_n^w N_c,w dt), |v| <= max_velocity. Other walls keep their velocity.

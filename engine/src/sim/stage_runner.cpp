@@ -66,6 +66,7 @@ public:
       , sink_(sink)
       , progress_(progress)
       , checkpoints_(checkpoints)
+      , timings_(sim.timings)
       , recorders_(scene.outputs) {
     set_strain_reference();
     const std::vector<SeriesChannel> channels = series_channels(scene);
@@ -376,16 +377,19 @@ private:
       sim_.step();
       ++steps;
       reason = after_step(st, steps, sim_.time - t0);
+      timings_.lap(StepPhase::control);
       if (sim_.step_count % out.series_every == 0) series_row();
       if (out.snapshot_every > 0 && sim_.step_count % out.snapshot_every == 0)
         write_snapshot("periodic", st.name);
       requested_snapshots(st);
+      timings_.lap(StepPhase::recorders);
       if (steps % kCheckEvery == 0)
         progress_.update(steps, sim_.time, progress_fraction(st, sim_.time - t0, porosity0, steps));
       if (checkpoints_.every > 0 && reason.empty() && sim_.step_count % checkpoints_.every == 0) {
         stage_steps_ = steps;
         checkpoints_.write(save());
       }
+      timings_.lap(StepPhase::output);
     }
     finish_stage(st, steps, reason);
   }
@@ -489,7 +493,11 @@ private:
     return s;
   }
   void write_snapshot(const std::string& label, const std::string& stage) {
-    sink_.write_snapshot(make_snapshot(label, stage));
+    timings_.lap(StepPhase::control);
+    const Snapshot snap = make_snapshot(label, stage);
+    timings_.lap(StepPhase::recorders);
+    sink_.write_snapshot(snap);
+    timings_.lap(StepPhase::output);
   }
 
   // A +q_cyc reversal of a cyclic stage: the first is A; the last two are kept for C.
@@ -630,6 +638,7 @@ private:
   }
 
   void series_row() {
+    timings_.lap(StepPhase::control);
     const Walls& w = sim_.walls;
     const WallState ws = wall_state(sim_);
     const measure::StressTensor cs = measure::contact_stress(sim_);
@@ -688,7 +697,9 @@ private:
         rate_shear_.add(row[rate_channel_ + 1]);
       }
     }
+    timings_.lap(StepPhase::recorders);
     sink_.append_series(row);
+    timings_.lap(StepPhase::output);
   }
 
   const Scene& scene_;
@@ -696,6 +707,7 @@ private:
   ResultSink& sink_;
   Progress& progress_;
   const CheckpointControl& checkpoints_;
+  StepTimings& timings_; // the simulation's: one lap timer for the step and its recording
   int stage_index_ = 0;
   // The running stage's stepping loop: its start time and porosity, and steps taken.
   double stage_t0_ = 0.0, stage_porosity0_ = 0.0;

@@ -1280,12 +1280,12 @@ TEST(SceneYaml, PaperFormSceneValuesAndDefaults) {
   EXPECT_EQ(b.friction, 0.5);
   EXPECT_EQ(b.max_width_ratio, 1.9);
   EXPECT_EQ(bits(b.residual_coefficient), bits(0.0));
-  // Lumped fluid: the coupling interval defaults to 10 DEM steps (§6.7), the state equation to
-  // sea water at 10 °C (§6.2); the grid keys are not used and keep their defaults.
+  // Lumped fluid: the coupling interval defaults to 1 DEM step (docs/accuracy.md), the state
+  // equation to sea water at 10 °C (§6.2); the grid keys are not used and keep their defaults.
   const mhdem::PoreFluid& f = s.fluid;
   EXPECT_EQ(f.mode, mhdem::FluidMode::lumped);
   EXPECT_EQ(f.pressure, 5.0e6);
-  EXPECT_EQ(f.coupling_interval, 10);
+  EXPECT_EQ(f.coupling_interval, 1);
   EXPECT_EQ(f.eos.salinity, 35.0);
   EXPECT_EQ(f.eos.temperature_C, 10.0);
   EXPECT_EQ(f.eos.reference_density, 1000.0);
@@ -1363,7 +1363,7 @@ TEST(SceneYaml, OverridesReachTheBondAndFluidKeys) {
   const std::string bonded = write_file(dir / "bonded.yaml", kBondedScene);
   const std::string paper = write_file(dir / "paper.yaml", kPaperFormScene);
   // coupling_interval 0 is the mode's default.
-  EXPECT_EQ(load_scene(paper, {"fluid.coupling_interval=0"}).scene.fluid.coupling_interval, 10);
+  EXPECT_EQ(load_scene(paper, {"fluid.coupling_interval=0"}).scene.fluid.coupling_interval, 1);
   EXPECT_EQ(load_scene(bonded, {"fluid.coupling_interval=0"}).scene.fluid.coupling_interval, 1);
   // -0 is 0, stored as +0.
   EXPECT_EQ(bits(load_scene(paper, {"mh.residual_coefficient=-0"}).scene.mh.residual_coefficient),
@@ -1564,7 +1564,7 @@ TEST(SceneYaml, EmittedTextHasTheBlocksThatApply) {
             std::string::npos)
       << paper;
   EXPECT_EQ(paper.find("linear:"), std::string::npos) << paper;
-  EXPECT_NE(paper.find("coupling_interval: 10"), std::string::npos) << paper;
+  EXPECT_NE(paper.find("coupling_interval: 1\n"), std::string::npos) << paper;
   EXPECT_NE(paper.find("eos: {salinity: 35, temperature_C: 10, reference_density: 1000, "
                        "reference_pressure: 1e+07}"),
             std::string::npos)

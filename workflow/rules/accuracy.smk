@@ -1,0 +1,100 @@
+# What accuracy costs in time (issue 9, docs/accuracy.md): the base case (physics.md §7.4, T =
+# 283 K, S_MH = 25 %, sigma'_c = 1 MPa, undrained cyclic at the profile's accuracy.q_cyc_fraction
+# of q_f,MHBS) swept one numerical knob at a time around the profile's settings, plus the
+# reference (every knob at its most accurate value) and the chaos floor (the base with the time
+# step changed by accuracy.floor_perturbation: what no knob can resolve). Runs with identical
+# settings are one run. Target: accuracy_cost (not part of `all`: on the paper profile it is long).
+wildcard_constraints:
+    n="[0-9]+",
+    ts="[0-9.e+]+",
+    sf="[0-9.e-]+",
+    fluid="lumped|grid[0-9]+x[0-9]+",
+    c="[0-9]+",
+
+
+rule accuracy_cost:
+    """The sweep's figure and table (figures/<profile>/accuracy_cost.{png,csv})."""
+    input:
+        f"{FIG}/accuracy_cost.png",
+        f"{FIG}/accuracy_cost.csv",
+
+
+rule accuracy_specimen:
+    """The UCM specimen at another particle count (the particles knob), as rule specimen."""
+    input:
+        study=STUDY,
+    output:
+        scene=f"{RES}/accuracy/specimen_n{{n}}.yaml",
+        h5=f"{RES}/accuracy/specimen_n{{n}}.h5",
+    log:
+        f"{LOGS}/accuracy_specimen_n{{n}}.log",
+    params:
+        py=PY,
+        make_scene=MAKE_SCENE,
+        mhdem=MHDEM,
+        profile=PROFILE_FILE,
+        settings=RUN_SETTINGS,
+    threads: THREADS
+    resources:
+        mem_mb=SET["resources"]["mem_mb"],
+        runtime=SET["resources"]["runtime_min"],
+    shell:
+        "{params.py} {params.make_scene} specimen {output.scene} --study {input.study} "
+        "--profile {params.profile} --particles {wildcards.n} && "
+        "OMP_NUM_THREADS={threads} OMP_WAIT_POLICY=passive {params.mhdem} run {output.scene} "
+        "-o {output.h5} --threads {threads} --quiet > {log} 2>&1"
+
+
+rule accuracy_run:
+    """One point of the sweep: the base case's undrained cyclic test with these knob values,
+    timed part by part (mhdem run --timings); its amplitude is that of the base case (q_f of the
+    profile's base-case monotonic test), so every point loads the same stresses."""
+    input:
+        study=STUDY,
+        source=lambda w: acc_specimen(w.n),
+        qf=mhbs_monotonic(BASE),
+    output:
+        scene=f"{RES}/accuracy/run_n{{n}}_ts{{ts}}_sf{{sf}}_{{fluid}}_c{{c}}.yaml",
+        h5=f"{RES}/accuracy/run_n{{n}}_ts{{ts}}_sf{{sf}}_{{fluid}}_c{{c}}.h5",
+    log:
+        f"{LOGS}/accuracy_n{{n}}_ts{{ts}}_sf{{sf}}_{{fluid}}_c{{c}}.log",
+    params:
+        py=PY,
+        make_scene=MAKE_SCENE,
+        mhdem=MHDEM,
+        profile=PROFILE_FILE,
+        settings=RUN_SETTINGS,
+        cycles=ACC["cycles"],
+        fraction=ACC["q_cyc_fraction"],
+        T=BASE[0],
+        S=float(BASE[1]) / 100.0,
+        sig=BASE[2],
+    threads: THREADS
+    resources:
+        mem_mb=SET["resources"]["mem_mb"],
+        runtime=SET["resources"]["runtime_min"],
+    shell:
+        "{params.py} {params.make_scene} mhbs_cyclic {output.scene} --study {input.study} "
+        "--profile {params.profile} --source {input.source} --qf-from {input.qf} --T {params.T} "
+        "--S {params.S} --sigma {params.sig} --time-scale {wildcards.ts} --safety {wildcards.sf} "
+        "--fluid {wildcards.fluid} --coupling {wildcards.c} --cycles {params.cycles} "
+        "--q-cyc-fraction {params.fraction} && "
+        "OMP_NUM_THREADS={threads} OMP_WAIT_POLICY=passive {params.mhdem} run {output.scene} "
+        "-o {output.h5} --threads {threads} --quiet --timings > {log} 2>&1"
+
+
+rule accuracy_table:
+    input:
+        [f"{RES}/accuracy/run_{r}.h5" for r in ACC_RUNS],
+    output:
+        csv=f"{FIG}/accuracy_cost.csv",
+        png=f"{FIG}/accuracy_cost.png",
+    log:
+        f"{LOGS}/accuracy_cost.log",
+    params:
+        libdir=SCRIPTS,
+        table=ACC_TABLE,
+        cycles_used_from=SET["cycles_used_from"],
+        profile=PROFILE,
+    script:
+        "../scripts/accuracy_cost.py"

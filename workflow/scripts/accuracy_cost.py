@@ -1,0 +1,121 @@
+"""accuracy_cost.csv and accuracy_cost.png (issue 9): for each point of the sweep its cost (wall,
+CPU, steps, the --timings parts) and the relative deviation from the reference run of E_d,
+lambda_d, the peak excess pore pressure and the number of bonds broken in the cyclic stage."""
+import csv
+import math
+import os
+import sys
+
+sys.path.insert(0, snakemake.params.libdir)
+import matplotlib  # noqa: E402
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import mhlib  # noqa: E402
+
+PARTS = ["neighbours", "contacts", "bonds", "fluid", "integration", "recorders", "output", "control"]
+OUTPUTS = [("E_d", "E_d (mean over the cycles used)"), ("lambda_d", "lambda_d (mean)"),
+           ("peak_du", "peak excess pore pressure"), ("bonds_broken", "bonds broken (cyclic stage)")]
+KNOB_STYLE = {"time_scale": ("s", "C0"), "safety": ("^", "C1"), "particles": ("D", "C2"),
+              "fluid": ("v", "C3"), "coupling": ("P", "C4")}
+# Log axes cannot show an error of 0 (a point equal to the reference): such points sit here.
+ERROR_FLOOR_PLOT = 1e-5
+
+
+def measure(path, first_cycle):
+    r = mhlib.Run(path)
+    sm = r.summary
+    e_d, lam, used = r.cycle_means(first_cycle)
+    s = r.stage_series("cyclic", ["time", "excess_pore_pressure"])
+    t0 = float(s["time"][0]) if len(s["time"]) else float("inf")
+    breaks = r.tables.get("bond_breaks", {}).get("time", np.array([]))
+    out = {"E_d": e_d, "lambda_d": lam, "cycles_used": used,
+           "peak_du": float(np.max(s["excess_pore_pressure"])) if len(s["time"]) else float("nan"),
+           "bonds_broken": float(np.sum(breaks >= t0)),
+           "cycles": sm.get("cycles", float("nan")),
+           "liquefaction_cycle": sm.get("liquefaction_cycle", float("nan")),
+           "wall_s": sm.get("wall_s", float("nan")), "cpu_s": sm.get("cpu_s", float("nan")),
+           "steps": sm.get("steps", float("nan")),
+           "dt": float(np.median(r.series["time_step"][r.series["stage"] == r.stage_index("cyclic")]))}
+    for p in PARTS:
+        out[f"timing_{p}_s"] = sm.get(f"timing_{p}_s", float("nan"))
+    return out
+
+
+def relative_error(x, ref, count=False):
+    if not (mhlib.finite(x) and mhlib.finite(ref)):
+        return float("nan")
+    scale = max(abs(ref), 1.0) if count else abs(ref)
+    return abs(x - ref) / scale if scale > 0 else float("nan")
+
+
+rows = []
+for item in snakemake.params.table.split(";"):
+    knob, value, run = item.split("|")
+    rows.append({"knob": knob, "value": value, "run": run})
+cache = {}
+for row in rows:
+    if row["run"] not in cache:
+        path = next(p for p in snakemake.input if os.path.basename(p) == f"run_{row['run']}.h5")
+        cache[row["run"]] = measure(path, snakemake.params.cycles_used_from)
+    row.update(cache[row["run"]])
+ref = next(r for r in rows if r["knob"] == "reference")
+for row in rows:
+    for key, _ in OUTPUTS:
+        row[f"err_{key}"] = relative_error(row[key], ref[key], count=key == "bonds_broken")
+
+cols = (["knob", "value", "run", "wall_s", "cpu_s", "steps", "dt", "cycles", "cycles_used",
+         "liquefaction_cycle", "E_d", "lambda_d", "peak_du", "bonds_broken"]
+        + [f"err_{k}" for k, _ in OUTPUTS] + [f"timing_{p}_s" for p in PARTS])
+with open(snakemake.output.csv, "w", newline="") as f:
+    w = csv.writer(f)
+    w.writerow(cols)
+    for row in rows:
+        w.writerow([row[c] if isinstance(row[c], str) else mhlib.fmt(row[c], 6) for c in cols])
+
+
+def pareto(points):
+    """The points no other beats in both wall time and error, by increasing wall time."""
+    front, best = [], math.inf
+    for t, e in sorted(points):
+        if e < best:
+            front.append((t, e))
+            best = e
+    return front
+
+
+fig, axes = plt.subplots(2, 2, figsize=(11, 8.5))
+floor = next(r for r in rows if r["knob"] == "floor")
+base = next(r for r in rows if r["knob"] == "base")
+for ax, (key, title) in zip(axes.flat, OUTPUTS):
+    pts = []
+    for knob, (marker, color) in KNOB_STYLE.items():
+        sel = [r for r in rows if r["knob"] == knob and r["run"] != ref["run"]]
+        xs = [r["wall_s"] for r in sel]
+        ys = [max(r[f"err_{key}"], ERROR_FLOOR_PLOT) for r in sel]
+        ax.scatter(xs, ys, marker=marker, color=color, s=46, label=knob, zorder=3)
+        for r, x, y in zip(sel, xs, ys):
+            ax.annotate(r["value"], (x, y), textcoords="offset points", xytext=(4, 3), fontsize=7)
+        pts += [(x, y) for x, y in zip(xs, ys) if mhlib.finite(x) and mhlib.finite(y)]
+    front = pareto(pts)
+    if front:
+        ax.step([p[0] for p in front], [p[1] for p in front], where="post", color="k", lw=1.0,
+                ls="--", label="Pareto front", zorder=2)
+    ax.scatter([base["wall_s"]], [max(base[f"err_{key}"], ERROR_FLOOR_PLOT)], s=160,
+               facecolors="none", edgecolors="k", lw=1.5, label="profile's setting", zorder=4)
+    fb = relative_error(floor[key], base[key], count=key == "bonds_broken")
+    if mhlib.finite(fb):
+        ax.axhline(max(fb, ERROR_FLOOR_PLOT), color="0.5", lw=0.8, ls=":",
+                   label="chaos floor (base vs base with dt +0.1 %)")
+    ax.axvline(ref["wall_s"], color="C7", lw=0.8, ls="-.", label="reference run's wall time")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("wall time of the run (s)")
+    ax.set_ylabel("relative error vs reference")
+    ax.set_title(title, fontsize=10)
+    ax.grid(alpha=0.3, which="both")
+axes.flat[0].legend(fontsize=7, loc="best")
+fig.suptitle(f"What accuracy costs in time (profile {snakemake.params.profile}); errors below "
+             f"{ERROR_FLOOR_PLOT:g} drawn at {ERROR_FLOOR_PLOT:g}", fontsize=11)
+fig.tight_layout()
+fig.savefig(snakemake.output.png, dpi=110)
