@@ -9,13 +9,15 @@ namespace mhdem::contact {
 
 // Per-step energy bookkeeping of the force pass (only with `record: [energy]`, see
 // Simulation::account_energy): the dashpot parts of the force, and the energy released this step
-// by the Coulomb and rolling limits (and by springs reset when a contact opens) and by the normal
-// hysteresis. Written, not accumulated, by the kernel at the slot of each pair or wall contact.
+// by the Coulomb and rolling limits (and by springs reset when a contact opens), by the normal
+// hysteresis and at the kinks of the normal law (normal_kink_work). Written, not accumulated, by
+// the kernel at the slot of each pair or wall contact.
 struct ContactWork {
   std::vector<double> fn_damp, fs_damp, m_damp; // [N], [N], [N*m]
   std::vector<double> slip, hysteresis;         // [J] this step
+  std::vector<double> kink;                     // [J] this step, normal_kink_work
   void resize(std::size_t n) {
-    for (auto* v : {&fn_damp, &fs_damp, &m_damp, &slip, &hysteresis}) v->resize(n);
+    for (auto* v : {&fn_damp, &fs_damp, &m_damp, &slip, &hysteresis, &kink}) v->resize(n);
   }
 };
 

@@ -102,6 +102,15 @@ void pair_forces(const PairForceArgs& a) {
         }
         c.work.slip[q] = released;
         c.work.fn_damp[q] = c.work.fs_damp[q] = c.work.m_damp[q] = c.work.hysteresis[q] = 0.0;
+        // Touching at the previous step (delta_max is reset once apart): the opening step's
+        // work at the kink, with the overlap increment from the half-step velocities.
+        double kink = 0.0;
+        if (h_dmax[q] > 0.0) {
+          const double d = std::sqrt(d2);
+          const double approach = ((pvx[i] - pvx[j]) * dx + (pvy[i] - pvy[j]) * dy) / d;
+          kink = normal_kink_work(rsum - d, approach * dt, h_dmax[q], kn, kun);
+        }
+        c.work.kink[q] = kink;
       }
       h_fs[q] = 0.0;
       h_m[q] = 0.0;
@@ -158,6 +167,7 @@ void pair_forces(const PairForceArgs& a) {
       c.work.m_damp[q] = moment - moment_spring;
       c.work.slip[q] = slip_work(fs_old, fs_trial, fs_spring, ks) + rolling_released;
       c.work.hysteresis[q] = hysteresis_loss(dmax_old, overlap, kn, kun);
+      c.work.kink[q] = normal_kink_work(overlap, approach_rate * dt, dmax_old, kn, kun);
     }
     o_fx[q] = -fn * nx + fs * tx;
     o_fy[q] = -fn * ny + fs * ty;
@@ -187,6 +197,10 @@ void wall_forces(ParticleSet& p, Walls& walls, WallContacts* contacts, const Con
           wc.work.slip[q] =
               k.wall_ks > 0.0 ? 0.5 * wc.shear_force[q] * wc.shear_force[q] / k.wall_ks : 0.0;
           wc.work.fn_damp[q] = wc.work.fs_damp[q] = wc.work.m_damp[q] = wc.work.hysteresis[q] = 0.0;
+          // A contact that opened in this step: the work at its kink (linear spring: K_un = K_n).
+          const double ex = kWallIsVertical[w] ? sign : 0.0, ey = kWallIsVertical[w] ? 0.0 : sign;
+          const double vrel_n = (p.vx[i] * ex + p.vy[i] * ey) - walls.velocity[w] * sign;
+          wc.work.kink[q] = normal_kink_work(overlap, -vrel_n * dt, 0.0, k.wall_kn, k.wall_kn);
         }
         wc.shear_force[q] = wc.normal_force[q] = wc.shear_force_total[q] = 0.0;
         continue;
@@ -216,6 +230,7 @@ void wall_forces(ParticleSet& p, Walls& walls, WallContacts* contacts, const Con
         wc.work.fs_damp[q] = fs - fs_spring;
         wc.work.m_damp[q] = wc.work.hysteresis[q] = 0.0;
         wc.work.slip[q] = slip_work(fs_old, fs_trial, fs_spring, k.wall_ks);
+        wc.work.kink[q] = normal_kink_work(overlap, -vrel_n * dt, 0.0, k.wall_kn, k.wall_kn);
       }
       p.fx[i] += fn * ex + fs * tx;
       p.fy[i] += fn * ey + fs * ty;

@@ -53,6 +53,42 @@ inline double hysteresis_loss(double delta_max_before, double overlap, double kn
   return 0.5 * kn * (1.0 - kn / kun) * (overlap * overlap - delta_max_before * delta_max_before);
 }
 
+// Energy stored in a Walton–Braun spring at overlap delta whose largest overlap so far is
+// delta_max: K_un (delta - delta_0)^2 / 2 above delta_0 = max(delta_max, delta)(1 - K_n/K_un)
+// (Simulation::elastic_energy, the same expression).
+inline double hysteretic_normal_energy(double overlap, double delta_max, double kn, double kun) {
+  if (overlap <= 0.0) return 0.0;
+  const double delta0 = std::max(delta_max, overlap) * (1.0 - kn / kun);
+  const double stretch = std::max(0.0, overlap - delta0);
+  return 0.5 * kun * stretch * stretch;
+}
+
+// Velocity Verlet applies a contact force only at the step ends, so over a step from overlap
+// delta_old = overlap - increment to `overlap` it does the trapezoid work
+// (F(delta_old) + F(overlap)) increment / 2 on the normal spring. On a linear branch of the
+// law that is exactly the stored-energy change plus hysteresis_loss. Over a step that
+// straddles a kink (the force leaving or reaching zero at delta = 0 or delta_0: the contact
+// closing or opening; reloading past delta_max) it is not: returns the difference, the energy
+// the integrator takes from the disks (> 0, closing) or gives them (< 0, opening) beyond what
+// the spring stores and the hysteresis loses; 0 on a step that straddles no kink.
+// delta_max_before: the largest overlap before this step. Walls: kn = kun, delta_max 0.
+inline double normal_kink_work(double overlap, double increment, double delta_max_before, double kn,
+                               double kun) {
+  const double old = overlap - increment;
+  const auto force = [&](double delta) {
+    if (delta <= 0.0) return 0.0;
+    double dmax = delta_max_before;
+    return hysteretic_normal_force(delta, dmax, kn, kun);
+  };
+  const double f_old = force(old), f_new = force(overlap);
+  const bool reloads = old < delta_max_before && overlap > delta_max_before;
+  if ((f_old > 0.0) == (f_new > 0.0) && !reloads) return 0.0;
+  const double stored_change = hysteretic_normal_energy(overlap, delta_max_before, kn, kun) -
+                               hysteretic_normal_energy(old, delta_max_before, kn, kun);
+  const double lost = overlap > 0.0 ? hysteresis_loss(delta_max_before, overlap, kn, kun) : 0.0;
+  return 0.5 * (f_old + f_new) * increment - stored_change - lost;
+}
+
 inline double common_radius(double ri, double rj) {
   return 2.0 * ri * rj / (ri + rj);
 }

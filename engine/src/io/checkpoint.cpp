@@ -16,7 +16,7 @@ namespace mhdem::io {
 
 namespace {
 
-constexpr char kMagic[] = "mhdem-checkpoint 1\n"; // format name and version, then the sections
+constexpr char kMagic[] = "mhdem-checkpoint 2\n"; // format name and version, then the sections
 constexpr std::size_t kMagicSize = sizeof kMagic - 1;
 
 std::uint64_t fnv1a(const char* p, std::size_t n) {

@@ -14,13 +14,14 @@ struct EnergyLedger {
   double slip = 0.0;               // Coulomb sliding + rolling limit (+ springs reset on opening)
   double normal_hysteresis = 0.0;  // Walton–Braun loading/unloading hysteresis
   double bond_breakage = 0.0;      // elastic energy stored in bonds when they broke
+  double contact_kinks = 0.0;      // integrator work at the kinks of the normal law (opening: < 0)
   double boundary_work = 0.0;      // work done by the walls (contact forces) on the disks
   double fluid_work = 0.0;         // work done by the pore fluid on the disks (not the walls)
 
   // Everything that left the disks' mechanical energy (KE + elastic) for good.
   double dissipated() const {
     return dashpot_normal + dashpot_tangential + dashpot_rolling + local_damping + slip +
-           normal_hysteresis + bond_breakage;
+           normal_hysteresis + bond_breakage + contact_kinks;
   }
 };
 

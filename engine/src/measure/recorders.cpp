@@ -42,6 +42,8 @@ std::vector<SeriesChannel> RecorderSet::channels() const {
         {"fluid_work", "J",
          "work done by the pore fluid on the disks (drag, pressure gradient, boundary pressure)"});
     c.push_back({"energy_normal_hysteresis", "J", "energy lost in the normal spring hysteresis"});
+    c.push_back({"energy_contact_kinks", "J",
+                 "integrator work at the kinks of the normal law (contacts closing - opening)"});
   }
   return c;
 }
@@ -76,8 +78,9 @@ void RecorderSet::append_series(const Simulation& sim, double threshold_saturati
   if (record_.energy) {
     ++invocations_;
     const EnergyLedger& e = sim.energy;
-    for (double v : {e.dashpot_normal, e.dashpot_tangential, e.dashpot_rolling, e.local_damping,
-                     e.slip, e.bond_breakage, e.boundary_work, e.fluid_work, e.normal_hysteresis})
+    for (double v :
+         {e.dashpot_normal, e.dashpot_tangential, e.dashpot_rolling, e.local_damping, e.slip,
+          e.bond_breakage, e.boundary_work, e.fluid_work, e.normal_hysteresis, e.contact_kinks})
       row.push_back(v);
   }
 }

@@ -16,6 +16,7 @@ void state(Archive& a, contact::ContactWork& w) {
   a(w.m_damp);
   a(w.slip);
   a(w.hysteresis);
+  a(w.kink);
 }
 
 void state(Archive& a, ParticleSet& p) {

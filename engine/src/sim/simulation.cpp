@@ -338,6 +338,7 @@ void Simulation::account_energy() {
   for (std::size_t q = 0; q < pairs.size(); ++q) {
     e.slip += cw.slip[q];
     e.normal_hysteresis += cw.hysteresis[q];
+    e.contact_kinks += cw.kink[q];
     if (cw.fn_damp[q] == 0.0 && cw.fs_damp[q] == 0.0 && cw.m_damp[q] == 0.0) continue;
     const std::int32_t i = pairs.i[q], j = pairs.j[q];
     const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
@@ -368,6 +369,7 @@ void Simulation::account_energy() {
     const double ex = kWallIsVertical[w] ? sign : 0.0, ey = kWallIsVertical[w] ? 0.0 : sign;
     for (std::size_t q = 0; q < wc.particle.size(); ++q) {
       e.slip += wc.work.slip[q];
+      e.contact_kinks += wc.work.kink[q];
       if (wc.work.fn_damp[q] == 0.0 && wc.work.fs_damp[q] == 0.0) continue;
       const std::int32_t i = wc.particle[q];
       const double leaving = p.vx[i] * ex + p.vy[i] * ey - walls.velocity[w] * sign;
