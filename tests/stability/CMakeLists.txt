@@ -43,13 +43,6 @@ foreach(case stiff_bonds stiff_fluid liquefaction monotonic_breakage low_confine
   set_tests_properties(stability_energy_${case} PROPERTIES LABELS stability TIMEOUT 60
     FIXTURES_REQUIRED stability_result_${case})
 endforeach()
-# Cannot pass yet (docs/robustness.md, "Energy balance"): the residual grows with the normal
-# dashpot dissipation (correlation 0.99; 3.8 % of it in low_confinement, 6.7 % in liquefaction),
-# the O((omega dt)^2) error of accounting F_k . v_k dt for dashpots acting on the fastest contact
-# modes; 1.8 % and 1.4 % of the energy flow against the 1 % bound. Needs the engine's dashpot
-# work accounted in the discrete form (engine/src/contact, not this suite) or a smaller step.
-set_tests_properties(stability_energy_low_confinement stability_energy_liquefaction PROPERTIES
-  DISABLED TRUE)
 
 # ---- issue 10 item 4, checkpoints and --resume (kill -9, resume, bitwise compare) ----------
 add_test(NAME stability_resume_after_kill

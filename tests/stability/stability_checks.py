@@ -106,7 +106,7 @@ def check_all(path, v_ref=V_REF):
 
 
 ENERGY_TERMS = ("energy_dashpot_normal", "energy_dashpot_tangential", "energy_dashpot_rolling",
-                "energy_local_damping", "energy_slip", "energy_bond_breakage")
+                "energy_local_damping", "energy_slip", "energy_bond_breakage", "energy_contact_kinks")
 WORK_TERMS = ("boundary_work", "fluid_work")
 
 
@@ -130,7 +130,10 @@ def energy_balance(path, tolerance=0.01):
         # work, nothing dissipated: undamped_elastic) has only its stored energy to compare with.
         flows = max(float(np.max(np.abs(s["boundary_work"][()]) + np.abs(s["fluid_work"][()]))),
                     float(np.max(np.abs(stored - stored[0]))), float(np.max(np.abs(dissipated))))
-        closed = not np.any(work) and not np.any(dissipated)
+        # energy_contact_kinks is the integrator's own work at contact kinks, not a physical
+        # flow: a system with no work and nothing else dissipated is still closed.
+        physical = [n for n in terms if n != "energy_contact_kinks"]
+        closed = not np.any(work) and not any(np.any(s[n][()]) for n in physical)
         scale = max(float(np.max(np.abs(stored))) if closed else flows, 1e-300)
         worst = float(np.max(np.abs(residual)))
         detail = {n: float(s[n][-1]) for n in terms + list(WORK_TERMS)}

@@ -196,6 +196,8 @@ void CheckpointAccess::io(Archive& a, Simulation& s) {
   a(s.y_at_build_);
   a(s.wall_at_build_);
   a(s.wall_contact_force_);
+  a(s.wall_spring_force_);
+  a(s.wall_spring_force_before_);
   a(s.fluid_fx_);
   a(s.fluid_fy_);
   a(s.damping_fx_);

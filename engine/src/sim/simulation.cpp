@@ -187,7 +187,17 @@ void Simulation::compute_forces() {
     pipeline_.gather_kernel(particles, pairs, &bonds); // omp for: implicit barriers before
   }
   pipeline_.wall_kernel(particles, walls, wall_contacts.data(), params_, dt_);
-  if (pipeline_.energy) wall_contact_force_ = walls.force;
+  if (pipeline_.energy) {
+    wall_contact_force_ = walls.force;
+    wall_spring_force_before_ = wall_spring_force_;
+    for (int w = 0; w < kWallCount; ++w) {
+      const contact::WallContacts& wc = wall_contacts[w];
+      double spring = 0.0;
+      for (std::size_t q = 0; q < wc.particle.size(); ++q)
+        spring += wc.normal_force[q] - wc.work.fn_damp[q];
+      wall_spring_force_[w] = spring;
+    }
+  }
   if (with_bonds) handle_bond_breakage();
 }
 
@@ -377,9 +387,14 @@ void Simulation::account_energy() {
       e.dashpot_normal -= wc.work.fn_damp[q] * leaving * dt;
       e.dashpot_tangential -= wc.work.fs_damp[q] * slip * dt;
     }
-    // Wall speed inward x the force of the disks on it: the work the wall does on them.
+    // Wall speed inward x the force of the disks on it: the work the wall does on them. The
+    // wall moved by this speed x dt from the previous force pass to this one; over that move
+    // velocity Verlet's springs do the trapezoid of their two end forces (their stored energy
+    // changes by it), so the spring part is booked as that mean. The dashpot part is taken with
+    // the speed it was evaluated with, as in its dissipation above.
     const double inward = walls.velocity[w] * sign;
-    e.boundary_work += wall_contact_force_[w] * inward * dt;
+    const double spring = 0.5 * (wall_spring_force_before_[w] + wall_spring_force_[w]);
+    e.boundary_work += (spring + (wall_contact_force_[w] - wall_spring_force_[w])) * inward * dt;
   }
   if (!damping_fx_.empty())
     for (std::size_t i = 0; i < p.size(); ++i)

@@ -151,6 +151,8 @@ private:
   std::array<double, kWallCount> wall_at_build_{};
   // Energy bookkeeping of the current step (pipeline_.energy only).
   std::array<double, kWallCount> wall_contact_force_{};
+  // The spring part of each wall's contact force, this step's and the previous step's.
+  std::array<double, kWallCount> wall_spring_force_{}, wall_spring_force_before_{};
   std::vector<double> fluid_fx_, fluid_fy_;                 // fluid force on each disk
   std::vector<double> damping_fx_, damping_fy_, damping_t_; // local damping force on each disk
 };

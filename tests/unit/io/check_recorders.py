@@ -60,7 +60,8 @@ with h5py.File(sys.argv[1], "r") as f:
                "fabric_anisotropy", "fabric_direction", "fabric_anisotropy_force",
                "fabric_direction_force", "energy_dashpot_normal", "energy_dashpot_tangential",
                "energy_dashpot_rolling", "energy_local_damping", "energy_slip",
-               "energy_bond_breakage", "boundary_work", "fluid_work", "pore_pressure"):
+               "energy_bond_breakage", "energy_contact_kinks", "boundary_work", "fluid_work",
+               "pore_pressure"):
         check(ch in s, f"/series/{ch}: expected, got none")
     if "saturation_mh" in s:
         sat = s["saturation_mh"][()]
