@@ -16,6 +16,7 @@ void state(Archive& a, contact::ContactWork& w) {
   a(w.m_damp);
   a(w.slip);
   a(w.hysteresis);
+  a(w.kink);
 }
 
 void state(Archive& a, ParticleSet& p) {
@@ -195,6 +196,8 @@ void CheckpointAccess::io(Archive& a, Simulation& s) {
   a(s.y_at_build_);
   a(s.wall_at_build_);
   a(s.wall_contact_force_);
+  a(s.wall_spring_force_);
+  a(s.wall_spring_force_before_);
   a(s.fluid_fx_);
   a(s.fluid_fy_);
   a(s.damping_fx_);
