@@ -18,7 +18,11 @@ resources: {mem_mb: 4000, runtime_min: 600}
 # first value of every list.
 accuracy:
   cycles: 5
-  q_cyc_fraction: 0.8333333333333334   # q_cyc,MHBS = 5/6 q_f,MHBS (physics.md §7.3)
+  # The issue's base case is q_cyc,MHBS = 5/6 q_f,MHBS (physics.md §7.3), but with this
+  # calibration the 6000-disk sample fails in cycle 1 there (4054 of 8427 bonds broken, no cycle
+  # to measure E_d or lambda_d on; docs/accuracy.md, docs/reproduction.md). 0.4 keeps it elastic;
+  # set 0.8333333333333334 to run the sweep as specified once the calibration does.
+  q_cyc_fraction: 0.4
   floor_perturbation: 1.0e-3           # the chaos floor: the base with its time step 0.1 % longer
   base: {time_scale: 1000, safety: 0.2, particles: 6000, fluid: lumped, coupling: 1}
   knobs:

@@ -15,7 +15,7 @@ render_width: 1600
 validation: {settling_reynolds: [0.1, 10, 500], terzaghi_seed: 7}
 resources: {mem_mb: 1000, runtime_min: 30}
 # The accuracy_cost sweep (docs/accuracy.md), small: two values per knob around the profile's
-# settings. Each knob's list runs from its most accurate value to its least accurate one; the
+# settings, three for the cheap ones (time_scale, coupling), whose trend the CI test checks. Each knob's list runs from its most accurate value to its least accurate one; the
 # reference takes the first value of every list.
 accuracy:
   cycles: 2
@@ -24,8 +24,8 @@ accuracy:
   floor_perturbation: 1.0e-3   # the chaos floor: the base with its time step 0.1 % longer
   base: {time_scale: 1000, safety: 0.2, particles: 300, fluid: lumped, coupling: 1}
   knobs:
-    time_scale: [1000, 3000]
+    time_scale: [300, 1000, 3000]
     safety: [0.1, 0.2]
     particles: [600, 300]
     fluid: [grid5x10, lumped]
-    coupling: [1, 10]
+    coupling: [1, 10, 100]

@@ -179,8 +179,8 @@ double process_cpu_seconds() {
 }
 
 // The --timings table on stdout and as /summary@timing_<part>_s (+ timing_total_s, the sum).
-void report_timings(const mhdem::StepTimings& t, long long steps, double wall,
-                    mhdem::io::Hdf5Writer& writer) {
+void report_timings(const mhdem::StepTimings& t, double wall, mhdem::io::Hdf5Writer& writer) {
+  const auto steps = static_cast<long long>(t.steps()); // this process's (a resume: since then)
   std::printf("timings: %lld steps, %.3f s wall, %.3g s per step\n", steps, wall,
               steps > 0 ? wall / static_cast<double>(steps) : 0.0);
   for (std::size_t k = 0; k < mhdem::kStepPhaseNames.size(); ++k) {
@@ -258,7 +258,7 @@ int cmd_run(const Options& o, int argc, char** argv) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   writer.set_summary("wall_s", wall);
   writer.set_summary("cpu_s", process_cpu_seconds() - cpu0);
-  if (o.timings) report_timings(run.simulation->timings, run.simulation->step_count, wall, writer);
+  if (o.timings) report_timings(run.simulation->timings, wall, writer);
   writer.finish();
   // OUT.h5 is complete: the checkpoint of this run is no longer needed.
   std::error_code ec;

@@ -6,11 +6,12 @@ import h5py
 import numpy as np
 
 # /summary keys that measure the machine, not the physics: wall and CPU time, --timings.
-RUN_CLOCK_PREFIXES = ("wall_s", "cpu_s", "timing_")
+RUN_CLOCK_KEYS = {"wall_s", "cpu_s"}
+RUN_CLOCK_PREFIX = "timing_"
 
 
 def _is_clock(name, key):
-    return name == "/summary" and key.startswith(RUN_CLOCK_PREFIXES)
+    return name == "/summary" and (key in RUN_CLOCK_KEYS or key.startswith(RUN_CLOCK_PREFIX))
 
 
 def contents(path):

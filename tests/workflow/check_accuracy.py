@@ -5,8 +5,13 @@ usage: check_accuracy.py dryrun ROOT BUILD PROFILE   the dry run lists every run
        check_accuracy.py outputs ROOT PROFILE        after a run: the CSV, the figure, the trends
 
 The trend check: along each knob's list (from its most accurate value to its least), the
-deviation from the reference of every output does not shrink as the knob moves away from its
-accurate end, to within the chaos floor (see FLOOR_FACTOR)."""
+deviation of every output from the knob's own most accurate point (dev_*, in units of the
+reference value) does not shrink as the knob moves away from its accurate end, to within the chaos
+floor (see FLOOR_FACTOR). The deviation from the reference itself (err_*, what the figure shows)
+is not monotone by construction: it also holds the other knobs' offsets from their accurate
+ends, which can cancel a knob's own effect. With two values a knob's list has one deviation
+(the second value's, >= 0 = the first's): nothing to check; the smoke profile gives the cheap
+knobs three."""
 import csv
 import math
 import os
@@ -15,12 +20,17 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from check_workflow import SNAKEMAKE, load, not_blank, png_info  # noqa: E402
+from check_workflow import SNAKEMAKE, not_blank, png_info  # noqa: E402
+
+ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
+sys.path.insert(0, os.path.join(ROOT, "workflow", "scripts"))
+from mhlib import load_yaml as load  # noqa: E402  (reads 1e3 as a number, like the workflow)
 
 KNOBS = ["time_scale", "safety", "particles", "fluid", "coupling"]
 OUTPUTS = ["E_d", "lambda_d", "peak_du", "bonds_broken"]
-COLUMNS = (["knob", "value", "run", "wall_s", "cpu_s", "steps", "E_d", "lambda_d", "peak_du",
-            "bonds_broken"] + [f"err_{o}" for o in OUTPUTS])
+COST = ["wall_s", "cpu_s", "steps"]
+COLUMNS = (["knob", "value", "run"] + COST + OUTPUTS + [f"err_{o}" for o in OUTPUTS]
+           + [f"dev_{o}" for o in OUTPUTS])
 # Two runs that differ by a 0.1 % longer time step (a change no knob setting is meant to resolve)
 # end in different granular micro-states: DEM is chaotic, so a macroscopic number has a scatter
 # below which a difference in error says nothing. That scatter, measured by the sweep itself as
@@ -84,30 +94,36 @@ def outputs(root, profile):
     missing = [c for c in COLUMNS if c not in rows[0]]
     assert not missing, f"accuracy_cost.csv: missing columns {missing}"
     for r in rows:
-        bad = [c for c in COLUMNS[3:] if not math.isfinite(number(r, c))]
+        bad = [c for c in COST if not (math.isfinite(number(r, c)) and number(r, c) > 0)]
+        # an output may be undefined only where the run completed no cycle: its errors are inf
+        bad += [o for o in OUTPUTS if not math.isfinite(number(r, o)) and number(r, f"err_{o}") != math.inf]
+        bad += [c for c in COLUMNS if c.startswith(("err_", "dev_")) and math.isnan(number(r, c))]
         assert not bad, f"accuracy_cost.csv: {r['knob']} {r['value']}: not finite: {bad}"
-        assert number(r, "wall_s") > 0 and number(r, "cpu_s") > 0 and number(r, "steps") > 0, r
     by = {(r["knob"], r["value"]): r for r in rows}
     base = next(r for r in rows if r["knob"] == "base")
     floor = next(r for r in rows if r["knob"] == "floor")
     ref = next(r for r in rows if r["knob"] == "reference")
-    problems = []
+    problems, checked = [], 0
     for o in OUTPUTS:
         scale = max(abs(number(ref, o)), 1.0) if o == "bonds_broken" else abs(number(ref, o))
         tol = FLOOR_FACTOR * abs(number(floor, o) - number(base, o)) / scale
         for k in KNOBS:
-            errs = [number(by[(k, str(v))], f"err_{o}") for v in acc["knobs"][k]]
-            for a in range(len(errs) - 1):  # a more accurate, a + 1 the next less accurate value
-                ok = errs[a + 1] >= errs[a] - tol
-                print(f"{o:12s} {k:10s} {acc['knobs'][k][a]!s:>9} -> {acc['knobs'][k][a + 1]!s:<9} "
-                      f"error {errs[a]:.4g} -> {errs[a + 1]:.4g} (tolerance {tol:.3g}): "
+            values = acc["knobs"][k]
+            devs = [number(by[(k, str(v))], f"dev_{o}") for v in values]
+            assert devs[0] == 0.0, f"{k}: the accurate end deviates from itself: {devs[0]}"
+            for a in range(1, len(devs) - 1):  # a less accurate, a + 1 the next value further out
+                ok = devs[a + 1] >= devs[a] - tol
+                checked += 1
+                print(f"{o:12s} {k:10s} from {values[0]!s:>8}: {values[a]!s:>8} -> {values[a + 1]!s:<8} "
+                      f"deviation {devs[a]:.4g} -> {devs[a + 1]:.4g} (tolerance {tol:.3g}): "
                       f"{'ok' if ok else 'FAIL'}")
                 if not ok:
-                    problems.append(f"{o} along {k}: {errs[a]:.4g} -> {errs[a + 1]:.4g}")
-    assert not problems, f"errors that shrink away from the accurate end: {problems}"
+                    problems.append(f"{o} along {k}: {devs[a]:.4g} -> {devs[a + 1]:.4g}")
+    assert checked > 0, "no knob with three values: the trend check would check nothing"
+    assert not problems, f"deviations that shrink away from the accurate end: {problems}"
     total = sum(number(r, "wall_s") for r in {r["run"]: r for r in rows}.values())
     print(f"accuracy_cost {profile}: {len(rows)} rows, {len({r['run'] for r in rows})} runs, "
-          f"{total:.0f} s of run wall time, every error trend monotone: ok")
+          f"{total:.0f} s of run wall time, {checked} trend checks monotone: ok")
 
 
 if __name__ == "__main__":

@@ -172,6 +172,10 @@ def acc_variants():
 
 
 ACC_ROWS = acc_variants()
+for _a, _b in itertools.combinations({repr(sorted(v.items())): v for _, _, v in ACC_ROWS}.values(), 2):
+    if acc_run_id(_a) == acc_run_id(_b):  # lab() keeps 6 digits: two settings must not merge
+        raise ValueError(f"accuracy: settings {_a} and {_b} give the same run id {acc_run_id(_a)}; "
+                         "expected knob values that differ in their first 6 significant digits")
 ACC_RUNS = sorted({acc_run_id(v) for _, _, v in ACC_ROWS})
 ACC_TABLE = ";".join(f"{k}|{x}|{acc_run_id(v)}" for k, x, v in ACC_ROWS)
 

@@ -77,7 +77,7 @@ properties:
         properties:
           cycles: {type: integer, minimum: 1}
           q_cyc_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
-          floor_perturbation: {type: number, exclusiveMinimum: 0, maximum: 0.01}
+          floor_perturbation: {type: number, minimum: 1.0e-4, maximum: 0.01}
           base: {$ref: "#/definitions/knob_values"}
           knobs:
             type: object

@@ -1,6 +1,8 @@
 """accuracy_cost.csv and accuracy_cost.png (issue 9): for each point of the sweep its cost (wall,
 CPU, steps, the --timings parts) and the relative deviation from the reference run of E_d,
-lambda_d, the peak excess pore pressure and the number of bonds broken in the cyclic stage."""
+lambda_d, the peak excess pore pressure and the number of bonds broken in the cyclic stage
+(err_*), and from the same knob's most accurate point (dev_*, the convergence along the knob).
+A run that completes no cycle (the sample failed) has no E_d or lambda_d: its error is inf."""
 import csv
 import math
 import os
@@ -18,8 +20,10 @@ OUTPUTS = [("E_d", "E_d (mean over the cycles used)"), ("lambda_d", "lambda_d (m
            ("peak_du", "peak excess pore pressure"), ("bonds_broken", "bonds broken (cyclic stage)")]
 KNOB_STYLE = {"time_scale": ("s", "C0"), "safety": ("^", "C1"), "particles": ("D", "C2"),
               "fluid": ("v", "C3"), "coupling": ("P", "C4")}
-# Log axes cannot show an error of 0 (a point equal to the reference): such points sit here.
+# Log axes cannot show an error of 0 (a point equal to the reference): such points sit here;
+# a failed point (no complete cycle, error inf) sits at FAILED_PLOT, marked "failed".
 ERROR_FLOOR_PLOT = 1e-5
+FAILED_PLOT = 10.0
 
 
 def measure(path, first_cycle):
@@ -27,7 +31,11 @@ def measure(path, first_cycle):
     sm = r.summary
     e_d, lam, used = r.cycle_means(first_cycle)
     s = r.stage_series("cyclic", ["time", "excess_pore_pressure"])
-    t0 = float(s["time"][0]) if len(s["time"]) else float("inf")
+    # The stage starts where the previous one ended: its last series row (the first row of the
+    # cyclic stage comes series_every steps later, and breaks before it count too).
+    i = r.stage_index("cyclic")
+    before = r.series["time"][r.series["stage"] < i]
+    t0 = float(before[-1]) if len(before) else float("-inf")
     breaks = r.tables.get("bond_breaks", {}).get("time", np.array([]))
     out = {"E_d": e_d, "lambda_d": lam, "cycles_used": used,
            "peak_du": float(np.max(s["excess_pore_pressure"])) if len(s["time"]) else float("nan"),
@@ -43,6 +51,8 @@ def measure(path, first_cycle):
 
 
 def relative_error(x, ref, count=False):
+    if mhlib.finite(ref) and not mhlib.finite(x):
+        return float("inf")  # the point has no value (no complete cycle): as wrong as can be
     if not (mhlib.finite(x) and mhlib.finite(ref)):
         return float("nan")
     scale = max(abs(ref), 1.0) if count else abs(ref)
@@ -60,18 +70,40 @@ for row in rows:
         cache[row["run"]] = measure(path, snakemake.params.cycles_used_from)
     row.update(cache[row["run"]])
 ref = next(r for r in rows if r["knob"] == "reference")
+first_of_knob = {}
 for row in rows:
+    first_of_knob.setdefault(row["knob"], row)  # each knob's list starts at its accurate end
+for row in rows:
+    top = first_of_knob[row["knob"]]
     for key, _ in OUTPUTS:
-        row[f"err_{key}"] = relative_error(row[key], ref[key], count=key == "bonds_broken")
+        count = key == "bonds_broken"
+        row[f"err_{key}"] = relative_error(row[key], ref[key], count=count)
+        # deviation from the knob's own accurate end, in units of the reference value
+        scale = max(abs(ref[key]), 1.0) if count else abs(ref[key])
+        row[f"dev_{key}"] = (abs(row[key] - top[key]) / scale if mhlib.finite(row[key]) and
+                             mhlib.finite(top[key]) else float("inf"))
 
 cols = (["knob", "value", "run", "wall_s", "cpu_s", "steps", "dt", "cycles", "cycles_used",
          "liquefaction_cycle", "E_d", "lambda_d", "peak_du", "bonds_broken"]
-        + [f"err_{k}" for k, _ in OUTPUTS] + [f"timing_{p}_s" for p in PARTS])
+        + [f"err_{k}" for k, _ in OUTPUTS] + [f"dev_{k}" for k, _ in OUTPUTS]
+        + [f"timing_{p}_s" for p in PARTS])
+COUNTS = {"steps", "cycles", "cycles_used", "bonds_broken"}
+
+
+def cell(row, c):
+    v = row[c]
+    if isinstance(v, str):
+        return v
+    if c in COUNTS and mhlib.finite(v):
+        return str(int(v))
+    return "inf" if v == float("inf") else mhlib.fmt(v, 6)
+
+
 with open(snakemake.output.csv, "w", newline="") as f:
     w = csv.writer(f)
     w.writerow(cols)
     for row in rows:
-        w.writerow([row[c] if isinstance(row[c], str) else mhlib.fmt(row[c], 6) for c in cols])
+        w.writerow([cell(row, c) for c in cols])
 
 
 def pareto(points):
@@ -92,10 +124,12 @@ for ax, (key, title) in zip(axes.flat, OUTPUTS):
     for knob, (marker, color) in KNOB_STYLE.items():
         sel = [r for r in rows if r["knob"] == knob and r["run"] != ref["run"]]
         xs = [r["wall_s"] for r in sel]
-        ys = [max(r[f"err_{key}"], ERROR_FLOOR_PLOT) for r in sel]
+        ys = [FAILED_PLOT if r[f"err_{key}"] == float("inf") else max(r[f"err_{key}"], ERROR_FLOOR_PLOT)
+              for r in sel]
         ax.scatter(xs, ys, marker=marker, color=color, s=46, label=knob, zorder=3)
         for r, x, y in zip(sel, xs, ys):
-            ax.annotate(r["value"], (x, y), textcoords="offset points", xytext=(4, 3), fontsize=7)
+            text = r["value"] + (" failed" if y == FAILED_PLOT else "")
+            ax.annotate(text, (x, y), textcoords="offset points", xytext=(4, 3), fontsize=7)
         pts += [(x, y) for x, y in zip(xs, ys) if mhlib.finite(x) and mhlib.finite(y)]
     front = pareto(pts)
     if front:
@@ -103,7 +137,9 @@ for ax, (key, title) in zip(axes.flat, OUTPUTS):
                 ls="--", label="Pareto front", zorder=2)
     ax.scatter([base["wall_s"]], [max(base[f"err_{key}"], ERROR_FLOOR_PLOT)], s=160,
                facecolors="none", edgecolors="k", lw=1.5, label="profile's setting", zorder=4)
-    fb = relative_error(floor[key], base[key], count=key == "bonds_broken")
+    # the floor in the same units as the errors: |floor - base| / |reference|
+    scale = max(abs(ref[key]), 1.0) if key == "bonds_broken" else abs(ref[key])
+    fb = abs(floor[key] - base[key]) / scale if scale > 0 else float("nan")
     if mhlib.finite(fb):
         ax.axhline(max(fb, ERROR_FLOOR_PLOT), color="0.5", lw=0.8, ls=":",
                    label="chaos floor (base vs base with dt +0.1 %)")

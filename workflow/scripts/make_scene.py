@@ -56,7 +56,10 @@ def snapshot_source(path):
 def fluid_block(study_fluid, model, coupling):
     """The study's fluid block, with the sweep's fluid model (lumped | gridNXxNY) and coupling."""
     fluid = dict(study_fluid)
-    if model and model != "lumped":
+    if model == "lumped":
+        fluid["mode"] = "lumped"
+        fluid.pop("grid", None)
+    elif model:
         if not model.startswith("grid") or "x" not in model:
             raise SystemExit(f"make_scene: --fluid: expected lumped or gridNXxNY, got {model}")
         nx, ny = (int(v) for v in model[4:].split("x"))

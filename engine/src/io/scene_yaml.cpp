@@ -1049,7 +1049,7 @@ void Converter::fluid(const Field& f) {
   if (auto x = simulated("boundary_pressure"))
     p.boundary = choice(*x, {"walls", "particles"}) == "walls" ? BoundaryPressureMode::walls
                                                                : BoundaryPressureMode::particles;
-  // Unset: every 10 DEM steps (lumped) or every step (grid), physics.md §6.7.
+  // Unset: every DEM step (docs/accuracy.md: a longer interval lags the stiff undrained fluid).
   if (p.coupling_interval == 0 && p.mode != FluidMode::none)
     p.coupling_interval = 1; // every step: a lagged stiff fluid pumps energy in (docs/accuracy.md)
 

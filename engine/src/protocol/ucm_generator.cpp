@@ -37,6 +37,7 @@ InitialParticles compact(const Scene& base, const Stage& st, const InitialPartic
   scene.effects.bonds = false;
   Simulation sim(scene, disks);
   sim.timings = timings;
+  sim.timings.lap(StepPhase::control);
   sim.set_local_damping(st.local_damping);
   sim.set_friction(std::isnan(st.friction) ? base.particle.friction : st.friction);
   sim.walls.velocity[kTop] = -st.ucm.compaction_speed;
@@ -59,6 +60,7 @@ InitialParticles compact(const Scene& base, const Stage& st, const InitialPartic
     if (k % 50 == 0 && sim.unbalanced_force_ratio() <= st.ucm.layer_unbalanced_force_ratio) break;
   }
   steps += n;
+  sim.timings.lap(StepPhase::control);
   timings = sim.timings;
   const Snapshot snap = sim.snapshot("", "");
   InitialParticles out;
@@ -121,6 +123,7 @@ UcmReport generate_ucm(const Scene& scene, const Stage& st, Simulation& sim) {
   const StepTimings timings = sim.timings; // the run's lap timer outlives the generated state
   sim = Simulation(final_scene, stack);
   sim.timings = timings;
+  sim.timings.lap(StepPhase::control);
   sim.time = t;
   sim.step_count = steps + report.steps;
 

@@ -288,6 +288,7 @@ void Simulation::step() {
   for (int w = 0; w < kWallCount; ++w) walls.position[w] += dt_ * walls.velocity[w];
   time += dt_;
   ++step_count;
+  timings.count_step();
   bool rebuilt = moved;
   for (int w = 0; w < kWallCount; ++w)
     rebuilt = rebuilt || std::abs(walls.position[w] - wall_at_build_[w]) > 0.5 * skin_;

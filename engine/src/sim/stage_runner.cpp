@@ -83,6 +83,7 @@ public:
     bool resuming = checkpoints_.resume != nullptr;
     if (resuming) {
       restore(*checkpoints_.resume);
+      timings_.lap(StepPhase::control);
     } else {
       if (scene_.outputs.snapshot_at_start) write_snapshot("start", "");
       series_row();
@@ -97,6 +98,7 @@ public:
     sink_.set_summary("final_porosity", sim_.porosity());
     if (scene_.effects.bonds) write_bond_breaks();
     write_conditions();
+    timings_.lap(StepPhase::output);
   }
 
 private:
@@ -360,6 +362,7 @@ private:
       stage_porosity0_ = sim_.porosity();
       stage_steps_ = 0;
     }
+    timings_.lap(StepPhase::control); // the stage's set-up
     const double t0 = stage_t0_, porosity0 = stage_porosity0_;
     std::string reason;
     std::int64_t steps = stage_steps_;
@@ -421,6 +424,7 @@ private:
         scene_.outputs.record.bond_rates)
       write_rate_summary(st);
     progress_.end_stage(reason);
+    timings_.lap(StepPhase::output);
   }
 
   // ---- checkpoints -----------------------------------------------------------------------------
@@ -502,13 +506,17 @@ private:
 
   // A +q_cyc reversal of a cyclic stage: the first is A; the last two are kept for C.
   void plus_reversal(const Stage& st) {
+    timings_.lap(StepPhase::control);
     if (boundaries_.size() == 1) {
       plus_last_ = make_snapshot("A" + moment_suffix_, st.name);
+      timings_.lap(StepPhase::recorders);
       sink_.write_snapshot(*plus_last_);
+      timings_.lap(StepPhase::output);
       return;
     }
     plus_previous_ = std::move(plus_last_);
     plus_last_ = make_snapshot("C" + moment_suffix_, st.name);
+    timings_.lap(StepPhase::recorders);
   }
 
   // outputs.snapshot_at_times (once per run) and snapshot_at_strains (once per shear stage).

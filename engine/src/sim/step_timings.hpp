@@ -6,6 +6,7 @@
 #include <array>
 #include <chrono>
 #include <cstddef>
+#include <cstdint>
 #include <string_view>
 
 namespace mhdem {
@@ -42,6 +43,8 @@ public:
     seconds_[static_cast<std::size_t>(phase)] += std::chrono::duration<double>(now - last_).count();
     last_ = now;
   }
+  void count_step() { steps_ += enabled_ ? 1 : 0; }
+  std::int64_t steps() const { return steps_; }
   double seconds(StepPhase phase) const { return seconds_[static_cast<std::size_t>(phase)]; }
   double total() const {
     double sum = 0.0;
@@ -52,6 +55,7 @@ public:
 private:
   bool enabled_ = false;
   Clock::time_point last_{};
+  std::int64_t steps_ = 0;
   std::array<double, static_cast<std::size_t>(StepPhase::count)> seconds_{};
 };
 
