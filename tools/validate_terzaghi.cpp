@@ -1,8 +1,9 @@
 // Terzaghi 1D consolidation of a bonded DEM bed in the gridded fluid (physics.md §6.8b), a copy
 // of the set-up of tests/validation/test_terzaghi.cpp (680 disks, 1 x 20 cells, drained top,
 // stiff walls, load through the base, c_v from the solver's own permeability and the drained
-// constrained modulus). That test is DISABLED (issue 5: U is +7.7 % off at T_v = 0.05); this
-// tool writes the curves the figure shows, whatever they are.
+// constrained modulus, u/u0 against Skempton's u0 from the same measured M, n and K_f). That test
+// is DISABLED (issue 5: U is +4.8 % off at T_v = 0.05); this tool writes the curves the figure
+// shows, whatever they are.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -265,9 +266,10 @@ void write_terzaghi(std::FILE* out, unsigned seed) {
       const double u = grid.cell_pressure()[c] - p0;
       const double z = (kCells - c - 0.5) * dy / height;
       mean += u / kCells;
-      std::fprintf(out, "isochrone,,%.6g,%.6g,%.9g,%.9g\n", tv, z, u / u0, terzaghi_excess(z, tv));
+      std::fprintf(out, "isochrone,,%.6g,%.6g,%.9g,%.9g\n", tv, z, u / u0_theory,
+                   terzaghi_excess(z, tv));
     }
-    std::fprintf(out, "degree,,%.6g,,%.9g,%.9g\n", tv, 1.0 - mean / u0, terzaghi_degree(tv));
+    std::fprintf(out, "degree,,%.6g,,%.9g,%.9g\n", tv, 1.0 - mean / u0_theory, terzaghi_degree(tv));
     std::fflush(out);
     return ++next < checks.size();
   });

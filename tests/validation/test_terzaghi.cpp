@@ -26,7 +26,15 @@
 // - t = 0 is the centroid of the applied load history (half-cosine ramp over 0.05 H^2/c_v), the
 //   instant of the equivalent step; the ramp's end would be T_v = 0.025 late.
 // - Permeability: the column's own, the harmonic mean of the solver's face values mu n_f^2/beta_f
-//   (flow across 20 cells in series); the value at the bed porosity is 4 % higher here.
+//   (flow across the cells in series); the value at the bed porosity is 4 % higher here.
+// - u0 in u/u0 and U is Skempton's undrained share of the load, u0 = sigma/(1 + n M_c/K_f), from
+// the
+//   same measured n, M_c and K_f as c_v: the theory's initial condition. The base pressure at the
+//   end of the ramp is not a clean measure of it: it reads ~1 % high there (the base servo
+//   overshoots the load by 0.5 % as the ramp ends and the column rings), and 1 % on u0 is +3 % on U
+//   at T_v = 0.05 (U = 1 - mean u/u0, mean u/u0 = 0.75 there). Half a ramp later the base, still
+//   undrained (the series gives u/u0 = 0.998 there), reads 1.001 u0. The measured end-of-ramp
+//   value is checked against Skempton's separately.
 
 #include <gtest/gtest.h>
 
@@ -243,9 +251,10 @@ void load_through_the_base(Simulation& sim, double ramp, double end_time, double
   }
 }
 
-// DISABLED (issue 5 open): it meets the acceptance at T_v = 0.2, 0.5, 1.0 but not at 0.05 (U +7.7
-// %, isochrone 0.078 u0 against 3 % and 0.05 u0): the loose wall layer in the drained top cell has
-// 1.9x the bed's permeability. A disabled physics check is a failing one; see the issue note.
+// DISABLED (issue 5 open): with u0 from Skempton (header) it meets the acceptance at T_v = 0.2,
+// 0.5, 1.0 but not at 0.05 (U +4.8 %, isochrone 0.076 u0 against 3 % and 0.05 u0; +7.7 % with the
+// old end-of-ramp u0): the loose wall layer in the drained top cell has 1.9x the bed's
+// permeability. A disabled physics check is a failing one; see the issue note.
 TEST(Terzaghi, DISABLED_BondedBedConsolidatesLikeTheSeries) {
   const Scene scene = column_scene();
   const GridFluidParameters& g = scene.fluid.grid;
@@ -291,7 +300,10 @@ TEST(Terzaghi, DISABLED_BondedBedConsolidatesLikeTheSeries) {
   const double t_c = height * height / cv;
   const double rho_bulk = (1.0 - n_bed) * scene.particle.density + n_bed * rho_f;
   const double transit = height / std::sqrt(modulus / rho_bulk);
-  const double u0_theory = kLoad / (1.0 + n_bed * modulus / k_f); // Skempton's share
+  const double u0_theory = kLoad / (1.0 + n_bed * modulus / k_f); // Skempton's share (header)
+  std::printf("Terzaghi: cell porosity from the base:");
+  for (double n : grid0.cell_porosity()) std::printf(" %.3f", n);
+  std::printf("\n");
   std::printf("Terzaghi: %zu disks, %zu bonds, H %.4f m, n %.4f, M %.4g Pa, K_f %.4g Pa\n",
               column.particles.size(), column.bonds.size(), height, n_bed, modulus, k_f);
   std::printf("Terzaghi: k series %.4g m^2 (bed porosity %.4g), c_v %.4g m^2/s, H^2/c_v %.4g s "
@@ -321,9 +333,9 @@ TEST(Terzaghi, DISABLED_BondedBedConsolidatesLikeTheSeries) {
       const double u = grid.cell_pressure()[c] - p0;
       const double z = (kCells - c - 0.5) * dy / height; // the cell centre, from the drained face
       mean += u / kCells;
-      worst = std::max(worst, std::abs(u / u0 - terzaghi_excess(z, tv)));
+      worst = std::max(worst, std::abs(u / u0_theory - terzaghi_excess(z, tv)));
     }
-    degree.push_back(1.0 - mean / u0);
+    degree.push_back(1.0 - mean / u0_theory);
     degree_theory.push_back(terzaghi_degree(tv));
     isochrone_error.push_back(worst);
     std::printf("Terzaghi: T_v %.3f (t %.4g s): U %.4f, series %.4f (%+.2f %%), isochrone max "
@@ -347,9 +359,9 @@ TEST(Terzaghi, DISABLED_BondedBedConsolidatesLikeTheSeries) {
     // The bed's cell-scale heterogeneity is not in the budget and dominates early: the wall layer
     // at the drained face puts n = 0.225 in the top cell against the bed's 0.187 (k ~ n^3.5: its
     // face permeability is 1.9x the column's), which shortens the drainage path by about half a
-    // cell. The same diffusion equation with the measured face permeabilities gives +4.6, +0.4,
-    // -0.3, -0.25 % at T_v = 0.05, 0.2, 0.5, 1; this run gives +7.7, +1.5, -0.1, -0.3 %, so
-    // T_v = 0.05 fails (+6 to +9 % over seeds 7-11; T_v = 0.2 +1.4 to +4.9 %).
+    // cell. The same diffusion equation with the measured cell permeabilities and storages gives
+    // +4.8, +0.5, -0.5, -0.4 % at T_v = 0.05, 0.2, 0.5, 1; this run gives +4.8, +0.6, -0.5, -0.4 %
+    // (seed 7), so T_v = 0.05 fails.
     EXPECT_NEAR(degree[i], degree_theory[i], 0.03 * degree_theory[i]) << "T_v = " << checks[i];
     // Issue acceptance: the isochrones within 5 % of the peak excess pressure u0 (T_v = 0.05: the
     // top four cells, 0.08 here, for the same reason).
