@@ -1,9 +1,8 @@
 // Terzaghi 1D consolidation of a bonded DEM bed in the gridded fluid (physics.md §6.8b), a copy
-// of the set-up of tests/validation/test_terzaghi.cpp (680 disks, 1 x 20 cells, drained top,
+// of the set-up of tests/validation/test_terzaghi.cpp (680 disks, 1 x 10 cells, drained top,
 // stiff walls, load through the base, c_v from the solver's own permeability and the drained
-// constrained modulus, u/u0 against Skempton's u0 from the same measured M, n and K_f). That test
-// is DISABLED (issue 5: U is +4.8 % off at T_v = 0.05); this tool writes the curves the figure
-// shows, whatever they are.
+// constrained modulus, u/u0 against Skempton's u0 from the same measured M, n and K_f). This tool
+// writes the curves the figure shows, whatever they are.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -29,7 +28,7 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kViscosity = 8.0;
 constexpr double kEffectiveStress = 1.0e6;
 constexpr double kLoad = 1.0e5;
-constexpr int kCells = 20;
+constexpr int kCells = 10; // cells 4.2 d tall, as in the test
 
 struct NullSink : ResultSink {
   void begin(const std::string&, const Provenance&, const std::vector<SeriesChannel>&) override {}
