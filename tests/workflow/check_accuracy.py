@@ -15,12 +15,10 @@ knobs three."""
 import csv
 import math
 import os
-import re
-import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from check_workflow import SNAKEMAKE, not_blank, png_info  # noqa: E402
+from check_workflow import dry_run_counts, not_blank, png_info  # noqa: E402
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
 sys.path.insert(0, os.path.join(ROOT, "workflow", "scripts"))
@@ -55,15 +53,7 @@ def unique_runs(acc):
 
 def dryrun(root, build, profile):
     acc = settings(root, profile)
-    r = subprocess.run([SNAKEMAKE, "accuracy_cost", "-n", "--forceall", "--quiet", "rules",
-                        "--config", f"profile={profile}", f"build_dir={build}"], cwd=root,
-                       capture_output=True, text=True)
-    assert r.returncode == 0, r.stderr + r.stdout
-    counts = {}
-    for line in (r.stdout + r.stderr).splitlines():
-        m = re.fullmatch(r"\s*(\w+)\s+(\d+)(\s+\d+\s+\d+)?\s*", line)
-        if m and m.group(1) not in ("total", "job"):
-            counts[m.group(1)] = int(m.group(2))
+    counts = dry_run_counts(root, build, profile, "accuracy_cost")
     sizes = {n for k in ("particles",) for n in acc["knobs"][k]} | {acc["base"]["particles"]}
     profile_n = load(os.path.join(root, "configs", "profiles", f"{profile}.yaml"))["particles"]
     want = {"accuracy_run": len(unique_runs(acc)), "accuracy_specimen": len(sizes - {profile_n}),

@@ -62,9 +62,9 @@ def lint(root, build):
     print(f"lint: {len(data['rules'])} rules, only the accepted conda/container lint: ok")
 
 
-def dryrun(root, build, profile):
-    # --forceall: list every job even where results already exist.
-    r = subprocess.run([SNAKEMAKE, "all", "-n", "--forceall", "--quiet", "rules", "--config",
+def dry_run_counts(root, build, profile, target):
+    """{rule: jobs} of `snakemake TARGET -n` (--forceall: every job, even where results exist)."""
+    r = subprocess.run([SNAKEMAKE, target, "-n", "--forceall", "--quiet", "rules", "--config",
                         f"profile={profile}", f"build_dir={build}"], cwd=root, capture_output=True,
                        text=True)
     assert r.returncode == 0, r.stderr + r.stdout
@@ -73,6 +73,11 @@ def dryrun(root, build, profile):
         m = re.fullmatch(r"\s*(\w+)\s+(\d+)(\s+\d+\s+\d+)?\s*", line)
         if m and m.group(1) not in ("total", "job"):
             counts[m.group(1)] = int(m.group(2))
+    return counts
+
+
+def dryrun(root, build, profile):
+    counts = dry_run_counts(root, build, profile, "all")
     want = expected_jobs(root)
     missing = {k: v for k, v in want.items() if counts.get(k) != v}
     assert not missing, f"dry run of profile {profile}: expected {missing}, got {counts}"
