@@ -60,12 +60,16 @@ set_tests_properties(workflow_lint PROPERTIES LABELS workflow TIMEOUT 300)
 add_test(NAME workflow_paper_dry_run
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_workflow.py dryrun ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR} paper)
 set_tests_properties(workflow_paper_dry_run PROPERTIES LABELS workflow TIMEOUT 300)
-add_test(NAME workflow_smoke_run
-  COMMAND /usr/bin/snakemake all --cores 2 --keep-going --rerun-incomplete
-          --config profile=smoke build_dir=${CMAKE_BINARY_DIR}
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(workflow_smoke_run PROPERTIES LABELS workflow_smoke TIMEOUT 2700 RUN_SERIAL TRUE
-  FIXTURES_SETUP workflow_smoke)
+# A test that builds one Snakemake target of the smoke profile (long: label workflow_smoke).
+function(add_smoke_target_test name target)
+  add_test(NAME ${name}
+    COMMAND /usr/bin/snakemake ${target} --cores 2 --keep-going --rerun-incomplete
+            --config profile=smoke build_dir=${CMAKE_BINARY_DIR}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(${name} PROPERTIES LABELS workflow_smoke TIMEOUT 2700 RUN_SERIAL TRUE
+    ${ARGN})
+endfunction()
+add_smoke_target_test(workflow_smoke_run all FIXTURES_SETUP workflow_smoke)
 add_test(NAME workflow_smoke_outputs
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_workflow.py outputs ${PROJECT_SOURCE_DIR} smoke)
 set_tests_properties(workflow_smoke_outputs PROPERTIES LABELS workflow_smoke TIMEOUT 300
@@ -78,12 +82,8 @@ set_tests_properties(workflow_smoke_outputs PROPERTIES LABELS workflow_smoke TIM
 add_test(NAME workflow_accuracy_paper_dry_run
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_accuracy.py dryrun ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR} paper)
 set_tests_properties(workflow_accuracy_paper_dry_run PROPERTIES LABELS workflow TIMEOUT 300)
-add_test(NAME workflow_smoke_accuracy_run
-  COMMAND /usr/bin/snakemake accuracy_cost --cores 2 --keep-going --rerun-incomplete
-          --config profile=smoke build_dir=${CMAKE_BINARY_DIR}
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(workflow_smoke_accuracy_run PROPERTIES LABELS workflow_smoke TIMEOUT 2700
-  RUN_SERIAL TRUE FIXTURES_REQUIRED workflow_smoke FIXTURES_SETUP workflow_accuracy)
+add_smoke_target_test(workflow_smoke_accuracy_run accuracy_cost
+  FIXTURES_REQUIRED workflow_smoke FIXTURES_SETUP workflow_accuracy)
 add_test(NAME workflow_smoke_accuracy_outputs
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_accuracy.py outputs ${PROJECT_SOURCE_DIR} smoke)
 set_tests_properties(workflow_smoke_accuracy_outputs PROPERTIES LABELS workflow_smoke TIMEOUT 300

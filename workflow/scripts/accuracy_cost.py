@@ -44,18 +44,23 @@ def measure(path, first_cycle):
            "liquefaction_cycle": sm.get("liquefaction_cycle", float("nan")),
            "wall_s": sm.get("wall_s", float("nan")), "cpu_s": sm.get("cpu_s", float("nan")),
            "steps": sm.get("steps", float("nan")),
-           "dt": float(np.median(r.series["time_step"][r.series["stage"] == r.stage_index("cyclic")]))}
+           "dt": float(np.median(r.series["time_step"][r.series["stage"] == i]))}
     for p in PARTS:
         out[f"timing_{p}_s"] = sm.get(f"timing_{p}_s", float("nan"))
     return out
 
 
-def relative_error(x, ref, count=False):
+def reference_scale(key, ref):
+    """What an output's differences are divided by: |reference value|; a count at least 1."""
+    return max(abs(ref), 1.0) if key == "bonds_broken" else abs(ref)
+
+
+def relative_error(x, ref, key):
     if mhlib.finite(ref) and not mhlib.finite(x):
         return float("inf")  # the point has no value (no complete cycle): as wrong as can be
     if not (mhlib.finite(x) and mhlib.finite(ref)):
         return float("nan")
-    scale = max(abs(ref), 1.0) if count else abs(ref)
+    scale = reference_scale(key, ref)
     return abs(x - ref) / scale if scale > 0 else float("nan")
 
 
@@ -76,10 +81,9 @@ for row in rows:
 for row in rows:
     top = first_of_knob[row["knob"]]
     for key, _ in OUTPUTS:
-        count = key == "bonds_broken"
-        row[f"err_{key}"] = relative_error(row[key], ref[key], count=count)
+        row[f"err_{key}"] = relative_error(row[key], ref[key], key)
         # deviation from the knob's own accurate end, in units of the reference value
-        scale = max(abs(ref[key]), 1.0) if count else abs(ref[key])
+        scale = reference_scale(key, ref[key])
         row[f"dev_{key}"] = (abs(row[key] - top[key]) / scale if mhlib.finite(row[key]) and
                              mhlib.finite(top[key]) else float("inf"))
 
@@ -138,7 +142,7 @@ for ax, (key, title) in zip(axes.flat, OUTPUTS):
     ax.scatter([base["wall_s"]], [max(base[f"err_{key}"], ERROR_FLOOR_PLOT)], s=160,
                facecolors="none", edgecolors="k", lw=1.5, label="profile's setting", zorder=4)
     # the floor in the same units as the errors: |floor - base| / |reference|
-    scale = max(abs(ref[key]), 1.0) if key == "bonds_broken" else abs(ref[key])
+    scale = reference_scale(key, ref[key])
     fb = abs(floor[key] - base[key]) / scale if scale > 0 else float("nan")
     if mhlib.finite(fb):
         ax.axhline(max(fb, ERROR_FLOOR_PLOT), color="0.5", lw=0.8, ls=":",
