@@ -88,3 +88,18 @@ add_test(NAME workflow_smoke_accuracy_outputs
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_accuracy.py outputs ${PROJECT_SOURCE_DIR} smoke)
 set_tests_properties(workflow_smoke_accuracy_outputs PROPERTIES LABELS workflow_smoke TIMEOUT 300
   FIXTURES_REQUIRED workflow_accuracy)
+
+# The SLURM profile (issue 8): a one-node cluster on localhost (scripts/slurm-local, started and
+# stopped by fixtures, so it is stopped even when the run fails) builds `validation` again, each
+# job through sbatch. Label workflow_smoke: it reuses the smoke profile's outputs.
+set(slurm_dir ${CMAKE_BINARY_DIR}/slurm)
+add_test(NAME workflow_slurm_start COMMAND ${PROJECT_SOURCE_DIR}/scripts/slurm-local start ${slurm_dir})
+set_tests_properties(workflow_slurm_start PROPERTIES LABELS workflow_smoke TIMEOUT 120
+  FIXTURES_SETUP slurm_cluster)
+add_test(NAME workflow_slurm_validation
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_slurm.py ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR} ${slurm_dir})
+set_tests_properties(workflow_slurm_validation PROPERTIES LABELS workflow_smoke TIMEOUT 1500
+  RUN_SERIAL TRUE FIXTURES_REQUIRED "slurm_cluster;workflow_smoke")
+add_test(NAME workflow_slurm_stop COMMAND ${PROJECT_SOURCE_DIR}/scripts/slurm-local stop ${slurm_dir})
+set_tests_properties(workflow_slurm_stop PROPERTIES LABELS workflow_smoke TIMEOUT 120
+  FIXTURES_CLEANUP slurm_cluster)
