@@ -11,6 +11,7 @@ template <typename F> void for_each_column(BondStore& b, F&& f) {
   f(b.ks);
   f(b.kr);
   f(b.width);
+  f(b.inv_width);
   f(b.mean_thickness);
   f(b.min_thickness);
   f(b.area);
@@ -37,6 +38,7 @@ void BondStore::add(std::int32_t a, std::int32_t b, const BondConstants& k) {
   ks.push_back(k.ks);
   kr.push_back(k.kr);
   width.push_back(k.width);
+  inv_width.push_back(1.0 / k.width);
   mean_thickness.push_back(k.mean_thickness);
   min_thickness.push_back(k.min_thickness);
   area.push_back(k.area);
@@ -46,6 +48,11 @@ void BondStore::add(std::int32_t a, std::int32_t b, const BondConstants& k) {
                   &torque_j, &normal_force, &normal_strain_rate, &shear_strain_rate})
     v->push_back(0.0);
   broke.push_back(BondBreak::intact);
+}
+
+void BondStore::derive() {
+  inv_width.resize(width.size());
+  std::transform(width.begin(), width.end(), inv_width.begin(), [](double w) { return 1.0 / w; });
 }
 
 void BondStore::index(std::size_t particle_count) {

@@ -59,6 +59,9 @@ public:
   // Constants.
   std::vector<double> kn, ks, kr, width, mean_thickness, min_thickness, area, shear_factor,
       rolling_factor;
+  // 1 / width, derived from width (never stored in a checkpoint): the force pass's strength
+  // bound multiplies by it instead of dividing per bond and step.
+  std::vector<double> inv_width;
   // Spring state: normal displacement u_n^b (compression +), shear force, moment.
   std::vector<double> normal_displacement, shear_force, moment;
   // Written by the force pass every step: the force of the bond part plus the dashpots the bond
@@ -78,6 +81,8 @@ public:
 
   std::size_t size() const { return i.size(); }
   void add(std::int32_t a, std::int32_t b, const BondConstants& k);
+  // Recomputes the derived columns (inv_width) from the stored ones, e.g. after a restore.
+  void derive();
   // Rebuilds the per-particle index after bonds were added or removed.
   void index(std::size_t particle_count);
   // Removes the bonds flagged in `broke` (keeping the order of the others); returns how many.

@@ -65,17 +65,37 @@ inline const double* envelope_floor_table() {
   return table.data();
 }
 
+// The step's part of the bound: the smaller resistances per unit bond area at q_floor
+// (R_c/A = q_floor, R_t/A = q_floor / N_phi) and the reciprocal of their sum, so that the
+// per-bond test needs no division. usable = false (q_floor = 0 or NaN, or no finite sum) leaves
+// every decision to the exact path.
+struct StrengthFloorScales {
+  double tension_per_area = 0.0, sum_per_area = 0.0, inv_sum_per_area = 0.0;
+  bool usable = false;
+};
+inline StrengthFloorScales strength_floor_scales(double q_floor, double n_phi) {
+  StrengthFloorScales s;
+  if (!(q_floor > 0.0)) return s;
+  s.tension_per_area = q_floor / n_phi;
+  s.sum_per_area = q_floor + s.tension_per_area;
+  s.inv_sum_per_area = 1.0 / s.sum_per_area;
+  s.usable = s.sum_per_area > 0.0 && s.inv_sum_per_area > 0.0 && s.inv_sum_per_area < 1e300;
+  return s;
+}
+
 // True only if the exact check (§1.6, classify_bond_failure with the strength at the bond's
 // rate) would find the bond intact: R_t, R_c and X(F) all grow with q_max (X is increasing in
 // R_t and in R_c for a fixed F), so their values at q_floor <= q_max bound them below, and the
-// shear/rolling ellipse with those smaller resistances is checked instead. q_floor = 0 or NaN,
-// or a thickness factor of 0 (no resistance), leaves the decision to the exact path.
-inline bool surely_intact(double fn, double fs, double m, double q_floor, double area, double n_phi,
-                          double shear_factor, double rolling_factor, const double* floor_table) {
-  if (!(q_floor > 0.0)) return false;
-  const double rc = area * q_floor, rt = area * (q_floor / n_phi);
-  const double sum = rc + rt;
-  const double u = (fn + rt) / sum;
+// shear/rolling ellipse with those smaller resistances is checked instead. area = B L_z,
+// inv_area = 1 / area. The few ulps by which the products here differ from the exact path's
+// quotients are far inside the table's 1e-6 margin, and u near 0 or 1 (a tension or compression
+// limit close) falls in an interval whose floor is 0, which fails the test.
+inline bool surely_intact(double fn, double fs, double m, double area, double inv_area,
+                          const StrengthFloorScales& s, double shear_factor, double rolling_factor,
+                          const double* floor_table) {
+  if (!s.usable) return false;
+  const double rt = area * s.tension_per_area, sum = area * s.sum_per_area;
+  const double u = (fn + rt) * (inv_area * s.inv_sum_per_area);
   if (!(u > 0.0 && u < 1.0)) return false;
   const double x = sum * floor_table[static_cast<int>(u * kEnvelopeFloorIntervals)];
   const double rs = shear_factor * x, rr = rolling_factor * x;
@@ -106,44 +126,65 @@ template <bool Damping, bool Energy = false> void bond_forces(const BondForceArg
   BondStore& b = *a.bonds;
   const ContactParameters& k = *a.params;
   const BondStrengthLaw& law = *a.law;
-  const double dt = a.dt, lz = law.thickness;
+  const double dt = a.dt, lz = law.thickness, inv_lz = 1.0 / lz;
   const std::int64_t n = static_cast<std::int64_t>(b.size());
   // Strength bound: one floor for all bonds when they share sigma_w (lumped or dry mode).
   const bool bound = law.strength_bound;
   const double log10_min_rate = std::log10(law.mh.rate.min_rate);
   const double n_phi = material::mohr_coulomb_n_phi(law.mh);
-  const double shared_floor = bound && !a.bond_water_pressure
-                                  ? strength_floor(a.water_pressure, law.mh, log10_min_rate)
-                                  : 0.0;
+  const StrengthFloorScales shared_scales =
+      bound && !a.bond_water_pressure
+          ? strength_floor_scales(strength_floor(a.water_pressure, law.mh, log10_min_rate), n_phi)
+          : StrengthFloorScales{};
   const double* const floor_table = envelope_floor_table();
+  // Array pointers in locals: the stores below through double* would otherwise make the
+  // compiler reload every vector's data pointer on each bond.
+  const double *const x = p.x.data(), *const y = p.y.data(), *const vx = p.vx.data(),
+                      *const vy = p.vy.data(), *const omega = p.omega.data(),
+                      *const radius = p.r.data(), *const mass = p.mass.data();
+  const std::int32_t *const bi = b.i.data(), *const bj = b.j.data();
+  const double *const kn = b.kn.data(), *const ks = b.ks.data(), *const kr = b.kr.data(),
+                      *const width = b.width.data(), *const inv_width = b.inv_width.data(),
+                      *const mean_thickness = b.mean_thickness.data(),
+                      *const shear_factor = b.shear_factor.data(),
+                      *const rolling_factor = b.rolling_factor.data();
+  double *const normal_displacement = b.normal_displacement.data(),
+                *const shear_force = b.shear_force.data(), *const moment_store = b.moment.data(),
+                *const normal_strain_rate = b.normal_strain_rate.data(),
+                *const shear_strain_rate = b.shear_strain_rate.data(),
+                *const normal_force = b.normal_force.data(), *const force_x = b.force_x.data(),
+                *const force_y = b.force_y.data(), *const torque_i = b.torque_i.data(),
+                *const torque_j = b.torque_j.data();
+  BondBreak* const broke = b.broke.data();
 #pragma omp for schedule(static)
   for (std::int64_t q = 0; q < n; ++q) {
-    const std::int32_t i = b.i[q], j = b.j[q];
-    const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
+    const std::int32_t i = bi[q], j = bj[q];
+    const double dx = x[j] - x[i], dy = y[j] - y[i];
     const double d = std::sqrt(dx * dx + dy * dy);
     const double nx = dx / d, ny = dy / d, tx = -ny, ty = nx;
-    const double dvx = p.vx[i] - p.vx[j], dvy = p.vy[i] - p.vy[j];
+    const double dvx = vx[i] - vx[j], dvy = vy[i] - vy[j];
     const double approach_rate = dvx * nx + dvy * ny;
-    const double slip_rate = dvx * tx + dvy * ty + p.omega[i] * p.r[i] + p.omega[j] * p.r[j];
-    const double rotation_rate = p.omega[i] - p.omega[j];
+    const double slip_rate = dvx * tx + dvy * ty + omega[i] * radius[i] + omega[j] * radius[j];
+    const double rotation_rate = omega[i] - omega[j];
 
-    b.normal_displacement[q] += approach_rate * dt;
-    const double fn = b.kn[q] * b.normal_displacement[q];
-    b.shear_force[q] -= b.ks[q] * slip_rate * dt;
-    b.moment[q] -= b.kr[q] * rotation_rate * dt;
-    const double fs = b.shear_force[q], m = b.moment[q];
+    normal_displacement[q] += approach_rate * dt;
+    const double fn = kn[q] * normal_displacement[q];
+    shear_force[q] -= ks[q] * slip_rate * dt;
+    moment_store[q] -= kr[q] * rotation_rate * dt;
+    const double fs = shear_force[q], m = moment_store[q];
 
-    const double t = b.mean_thickness[q];
+    const double t = mean_thickness[q];
     const double normal_rate = std::abs(approach_rate) / t, shear_rate = std::abs(slip_rate) / t;
-    b.normal_strain_rate[q] = normal_rate;
-    b.shear_strain_rate[q] = shear_rate;
+    normal_strain_rate[q] = normal_rate;
+    shear_strain_rate[q] = shear_rate;
     const double sigma_w = a.bond_water_pressure ? a.bond_water_pressure[q] : a.water_pressure;
     BondBreak failure = BondBreak::intact;
-    const double q_floor = !bound                  ? 0.0
-                           : a.bond_water_pressure ? strength_floor(sigma_w, law.mh, log10_min_rate)
-                                                   : shared_floor;
-    if (!surely_intact(fn, fs, m, q_floor, b.width[q] * lz, n_phi, b.shear_factor[q],
-                       b.rolling_factor[q], floor_table)) {
+    const StrengthFloorScales scales =
+        !bound || !a.bond_water_pressure
+            ? shared_scales
+            : strength_floor_scales(strength_floor(sigma_w, law.mh, log10_min_rate), n_phi);
+    if (!surely_intact(fn, fs, m, width[q] * lz, inv_width[q] * inv_lz, scales, shear_factor[q],
+                       rolling_factor[q], floor_table)) {
       double rate = law.macroscopic_rate;
       if (law.reference_rate)
         rate = 1.0;
@@ -152,29 +193,29 @@ template <bool Damping, bool Energy = false> void bond_forces(const BondForceArg
       else if (law.mh.rate_measure == RateMeasure::bond_equivalent)
         rate = std::hypot(normal_rate, shear_rate) * law.rate_to_percent_per_min;
       const material::BondNormalStrength r = material::bond_normal_strength(
-          b.width[q], lz, material::bond_strength_limits(sigma_w, rate, law.mh));
-      const double x = material::envelope_factor(fn, r.tension, r.compression);
+          width[q], lz, material::bond_strength_limits(sigma_w, rate, law.mh));
+      const double xf = material::envelope_factor(fn, r.tension, r.compression);
       failure = material::classify_bond_failure(fn, fs, m, r.tension, r.compression,
-                                                b.shear_factor[q] * x, b.rolling_factor[q] * x);
+                                                shear_factor[q] * xf, rolling_factor[q] * xf);
     }
-    b.broke[q] = failure;
+    broke[q] = failure;
     double f_normal = 0.0, f_shear = 0.0, moment = 0.0;
     if (failure == BondBreak::intact) {
       f_normal = fn;
       f_shear = fs;
       moment = m;
     }
-    b.normal_force[q] = f_normal;
+    normal_force[q] = f_normal;
     [[maybe_unused]] const double fn_spring = f_normal, fs_spring = f_shear, m_spring = moment;
     if constexpr (Damping) {
       // While the disks overlap, the particle kernel carries the dashpots of this contact.
-      const bool apart = d >= p.r[i] + p.r[j];
+      const bool apart = d >= radius[i] + radius[j];
       if (apart && failure == BondBreak::intact) {
-        const double meff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
+        const double meff = mass[i] * mass[j] / (mass[i] + mass[j]);
         const double cn = k.damping_ratio * 2.0 * std::sqrt(meff * k.kn);
         f_normal += cn * approach_rate;
         f_shear -= k.damping_ratio * 2.0 * std::sqrt(meff * k.ks) * slip_rate;
-        const double w = common_radius(p.r[i], p.r[j]) * k.rolling_beta;
+        const double w = common_radius(radius[i], radius[j]) * k.rolling_beta;
         moment -= w * w * cn / 12.0 * rotation_rate;
       }
     }
@@ -183,10 +224,10 @@ template <bool Damping, bool Energy = false> void bond_forces(const BondForceArg
       b.fs_damp[q] = f_shear - fs_spring;
       b.m_damp[q] = moment - m_spring;
     }
-    b.force_x[q] = -f_normal * nx + f_shear * tx;
-    b.force_y[q] = -f_normal * ny + f_shear * ty;
-    b.torque_i[q] = p.r[i] * f_shear + moment;
-    b.torque_j[q] = p.r[j] * f_shear - moment;
+    force_x[q] = -f_normal * nx + f_shear * tx;
+    force_y[q] = -f_normal * ny + f_shear * ty;
+    torque_i[q] = radius[i] * f_shear + moment;
+    torque_j[q] = radius[j] * f_shear - moment;
   }
 }
 

@@ -145,10 +145,10 @@ void run_both(const MhBondParameters& mh, bool grid, bool expect_shortcuts) {
       const double sigma_w = grid ? with.pressure[q] : kSigmaW;
       const double fn = b.kn[q] * b.normal_displacement[q];
       ++checks;
-      if (surely_intact(fn, b.shear_force[q], b.moment[q],
-                        strength_floor(sigma_w, mh, log10_min_rate), b.width[q],
-                        material::mohr_coulomb_n_phi(mh), b.shear_factor[q], b.rolling_factor[q],
-                        envelope_floor_table())) {
+      const StrengthFloorScales scales = strength_floor_scales(
+          strength_floor(sigma_w, mh, log10_min_rate), material::mohr_coulomb_n_phi(mh));
+      if (surely_intact(fn, b.shear_force[q], b.moment[q], b.width[q], b.inv_width[q], scales,
+                        b.shear_factor[q], b.rolling_factor[q], envelope_floor_table())) {
         ++shortcuts;
         ASSERT_EQ(exact_failure(with, q, sigma_w), BondBreak::intact) << "bond " << q;
       }
