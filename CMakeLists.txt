@@ -21,7 +21,10 @@ find_package(OpenMP REQUIRED)
 # Flags for project code only (no global flags): warnings, architecture, sanitizers.
 add_library(mhdem_project_options INTERFACE)
 target_compile_features(mhdem_project_options INTERFACE cxx_std_20)
-target_compile_options(mhdem_project_options INTERFACE -Wall -Wextra -Werror
+# -fno-trapping-math: no code traps on a floating-point exception; without it a multiplication
+# under a condition may not be computed for all lanes, which keeps the force kernels from
+# vectorising. Values are unchanged (same IEEE operations; checked bitwise on bonded runs).
+target_compile_options(mhdem_project_options INTERFACE -Wall -Wextra -Werror -fno-trapping-math
   $<$<CONFIG:Release>:-O3> $<$<CONFIG:RelWithDebInfo>:-O3 -fno-omit-frame-pointer>)
 if(MHDEM_NATIVE)
   target_compile_options(mhdem_project_options INTERFACE -march=native)

@@ -48,9 +48,11 @@ void BondStore::add(std::int32_t a, std::int32_t b, const BondConstants& k) {
                   &torque_j, &normal_force, &normal_strain_rate, &shear_strain_rate})
     v->push_back(0.0);
   broke.push_back(BondBreak::intact);
+  needs_exact_check.push_back(0);
 }
 
 void BondStore::derive() {
+  needs_exact_check.resize(width.size());
   inv_width.resize(width.size());
   std::transform(width.begin(), width.end(), inv_width.begin(), [](double w) { return 1.0 / w; });
 }
@@ -88,6 +90,7 @@ std::size_t BondStore::remove_broken() {
   i.resize(kept);
   j.resize(kept);
   broke.resize(kept);
+  needs_exact_check.resize(kept);
   for_each_column(*this, [&](std::vector<double>& v) { v.resize(kept); });
   return n - kept;
 }
@@ -96,6 +99,7 @@ void BondStore::clear() {
   i.clear();
   j.clear();
   broke.clear();
+  needs_exact_check.clear();
   for_each_column(*this, [](std::vector<double>& v) { v.clear(); });
   breaks.clear();
   activated = 0;

@@ -93,18 +93,21 @@ inline StrengthFloorScales strength_floor_scales(double q_floor, double n_phi) {
 inline bool surely_intact(double fn, double fs, double m, double area, double inv_area,
                           const StrengthFloorScales& s, double shear_factor, double rolling_factor,
                           const double* floor_table) {
-  if (!s.usable) return false;
+  // Branch-free (the force pass evaluates it for 4-8 bonds at once): every test is a mask, and
+  // the table is read at a clamped index whether or not u is in range.
   const double rt = area * s.tension_per_area, sum = area * s.sum_per_area;
   const double u = (fn + rt) * (inv_area * s.inv_sum_per_area);
-  if (!(u > 0.0 && u < 1.0)) return false;
-  const double x = sum * floor_table[static_cast<int>(u * kEnvelopeFloorIntervals)];
+  const bool u_inside = (u > 0.0) & (u < 1.0);
+  const double u_read = u_inside ? u : 0.0;
+  const double x = sum * floor_table[static_cast<int>(u_read * kEnvelopeFloorIntervals)];
   const double rs = shear_factor * x, rr = rolling_factor * x;
   // (F_s/R_s)^2 + (M/R_r)^2 < 1 without divisions; 1e-60 < R_s, R_r < 1e60 keeps (R_s R_r)^2
   // normal, so an underflow on the left only makes a load that is negligible anyway smaller, and
   // an overflow (inf) or NaN fails the test.
-  if (!(rs > 1e-60 && rr > 1e-60 && rs < 1e60 && rr < 1e60)) return false;
+  const bool normal_range = (rs > 1e-60) & (rr > 1e-60) & (rs < 1e60) & (rr < 1e60);
   const double rsr = rs * rr;
-  return fs * fs * (rr * rr) + m * m * (rs * rs) < rsr * rsr;
+  const bool inside = fs * fs * (rr * rr) + m * m * (rs * rs) < rsr * rsr;
+  return s.usable & u_inside & normal_range & inside;
 }
 
 struct BondForceArgs {
@@ -120,20 +123,24 @@ struct BondForceArgs {
 // Writes each bond's force into its slots and flags in `broke` the bonds that break this step
 // (their force is already zero). Called inside a parallel region (orphaned omp for).
 // Energy: also writes the dashpot parts into bonds->fn_damp, fs_damp, m_damp (sized by the
-// caller).
-template <bool Damping, bool Energy = false> void bond_forces(const BondForceArgs& a) {
+// caller). Two passes: the first, vectorised, advances every bond's springs and writes its force
+// as if intact, flagging the bonds the strength bound cannot clear; the second evaluates the
+// exact strength (log10, log, pow) of the flagged ones only and zeroes the bonds that break.
+template <bool Damping, bool Energy, bool PerBondFloor>
+void bond_forces_pass(const BondForceArgs& a) {
   const ParticleSet& p = *a.particles;
   BondStore& b = *a.bonds;
   const ContactParameters& k = *a.params;
   const BondStrengthLaw& law = *a.law;
   const double dt = a.dt, lz = law.thickness, inv_lz = 1.0 / lz;
   const std::int64_t n = static_cast<std::int64_t>(b.size());
-  // Strength bound: one floor for all bonds when they share sigma_w (lumped or dry mode).
+  // Strength bound: one floor for all bonds when they share sigma_w (lumped or dry mode), else
+  // each bond's own (grid mode: the first pass is then not vectorised, for the calls).
   const bool bound = law.strength_bound;
   const double log10_min_rate = std::log10(law.mh.rate.min_rate);
   const double n_phi = material::mohr_coulomb_n_phi(law.mh);
   const StrengthFloorScales shared_scales =
-      bound && !a.bond_water_pressure
+      bound && !PerBondFloor
           ? strength_floor_scales(strength_floor(a.water_pressure, law.mh, log10_min_rate), n_phi)
           : StrengthFloorScales{};
   const double* const floor_table = envelope_floor_table();
@@ -155,8 +162,13 @@ template <bool Damping, bool Energy = false> void bond_forces(const BondForceArg
                 *const normal_force = b.normal_force.data(), *const force_x = b.force_x.data(),
                 *const force_y = b.force_y.data(), *const torque_i = b.torque_i.data(),
                 *const torque_j = b.torque_j.data();
+  [[maybe_unused]] double *const fn_damp = b.fn_damp.data(), *const fs_damp = b.fs_damp.data(),
+                                 *const m_damp = b.m_damp.data();
   BondBreak* const broke = b.broke.data();
-#pragma omp for schedule(static)
+  std::int32_t* const exact = b.needs_exact_check.data();
+  const double damping_ratio = k.damping_ratio, kn_particle = k.kn, ks_particle = k.ks,
+               rolling_beta = k.rolling_beta;
+#pragma omp for simd schedule(simd : static)
   for (std::int64_t q = 0; q < n; ++q) {
     const std::int32_t i = bi[q], j = bj[q];
     const double dx = x[j] - x[i], dy = y[j] - y[i];
@@ -167,68 +179,82 @@ template <bool Damping, bool Energy = false> void bond_forces(const BondForceArg
     const double slip_rate = dvx * tx + dvy * ty + omega[i] * radius[i] + omega[j] * radius[j];
     const double rotation_rate = omega[i] - omega[j];
 
-    normal_displacement[q] += approach_rate * dt;
-    const double fn = kn[q] * normal_displacement[q];
-    shear_force[q] -= ks[q] * slip_rate * dt;
-    moment_store[q] -= kr[q] * rotation_rate * dt;
-    const double fs = shear_force[q], m = moment_store[q];
+    const double un = normal_displacement[q] + approach_rate * dt;
+    normal_displacement[q] = un;
+    const double fn = kn[q] * un;
+    const double fs = shear_force[q] - ks[q] * slip_rate * dt;
+    shear_force[q] = fs;
+    const double m = moment_store[q] - kr[q] * rotation_rate * dt;
+    moment_store[q] = m;
 
     const double t = mean_thickness[q];
-    const double normal_rate = std::abs(approach_rate) / t, shear_rate = std::abs(slip_rate) / t;
-    normal_strain_rate[q] = normal_rate;
-    shear_strain_rate[q] = shear_rate;
-    const double sigma_w = a.bond_water_pressure ? a.bond_water_pressure[q] : a.water_pressure;
-    BondBreak failure = BondBreak::intact;
-    const StrengthFloorScales scales =
-        !bound || !a.bond_water_pressure
-            ? shared_scales
-            : strength_floor_scales(strength_floor(sigma_w, law.mh, log10_min_rate), n_phi);
-    if (!surely_intact(fn, fs, m, width[q] * lz, inv_width[q] * inv_lz, scales, shear_factor[q],
-                       rolling_factor[q], floor_table)) {
-      double rate = law.macroscopic_rate;
-      if (law.reference_rate)
-        rate = 1.0;
-      else if (law.mh.rate_measure == RateMeasure::bond_normal)
-        rate = normal_rate * law.rate_to_percent_per_min;
-      else if (law.mh.rate_measure == RateMeasure::bond_equivalent)
-        rate = std::hypot(normal_rate, shear_rate) * law.rate_to_percent_per_min;
-      const material::BondNormalStrength r = material::bond_normal_strength(
-          width[q], lz, material::bond_strength_limits(sigma_w, rate, law.mh));
-      const double xf = material::envelope_factor(fn, r.tension, r.compression);
-      failure = material::classify_bond_failure(fn, fs, m, r.tension, r.compression,
-                                                shear_factor[q] * xf, rolling_factor[q] * xf);
-    }
-    broke[q] = failure;
-    double f_normal = 0.0, f_shear = 0.0, moment = 0.0;
-    if (failure == BondBreak::intact) {
-      f_normal = fn;
-      f_shear = fs;
-      moment = m;
-    }
-    normal_force[q] = f_normal;
-    [[maybe_unused]] const double fn_spring = f_normal, fs_spring = f_shear, m_spring = moment;
+    normal_strain_rate[q] = std::abs(approach_rate) / t;
+    shear_strain_rate[q] = std::abs(slip_rate) / t;
+    bool cleared;
+    if constexpr (PerBondFloor)
+      cleared =
+          bound && surely_intact(
+                       fn, fs, m, width[q] * lz, inv_width[q] * inv_lz,
+                       strength_floor_scales(
+                           strength_floor(a.bond_water_pressure[q], law.mh, log10_min_rate), n_phi),
+                       shear_factor[q], rolling_factor[q], floor_table);
+    else
+      cleared = surely_intact(fn, fs, m, width[q] * lz, inv_width[q] * inv_lz, shared_scales,
+                              shear_factor[q], rolling_factor[q], floor_table);
+    exact[q] = !cleared;
+    normal_force[q] = fn;
+    double f_normal = fn, f_shear = fs, moment = m;
     if constexpr (Damping) {
       // While the disks overlap, the particle kernel carries the dashpots of this contact.
+      const double meff = mass[i] * mass[j] / (mass[i] + mass[j]);
+      const double cn = damping_ratio * 2.0 * std::sqrt(meff * kn_particle);
+      const double w = common_radius(radius[i], radius[j]) * rolling_beta;
       const bool apart = d >= radius[i] + radius[j];
-      if (apart && failure == BondBreak::intact) {
-        const double meff = mass[i] * mass[j] / (mass[i] + mass[j]);
-        const double cn = k.damping_ratio * 2.0 * std::sqrt(meff * k.kn);
-        f_normal += cn * approach_rate;
-        f_shear -= k.damping_ratio * 2.0 * std::sqrt(meff * k.ks) * slip_rate;
-        const double w = common_radius(radius[i], radius[j]) * k.rolling_beta;
-        moment -= w * w * cn / 12.0 * rotation_rate;
-      }
+      f_normal += apart ? cn * approach_rate : 0.0;
+      f_shear -= apart ? damping_ratio * 2.0 * std::sqrt(meff * ks_particle) * slip_rate : 0.0;
+      moment -= apart ? w * w * cn / 12.0 * rotation_rate : 0.0;
     }
     if constexpr (Energy) {
-      b.fn_damp[q] = f_normal - fn_spring;
-      b.fs_damp[q] = f_shear - fs_spring;
-      b.m_damp[q] = moment - m_spring;
+      fn_damp[q] = f_normal - fn;
+      fs_damp[q] = f_shear - fs;
+      m_damp[q] = moment - m;
     }
     force_x[q] = -f_normal * nx + f_shear * tx;
     force_y[q] = -f_normal * ny + f_shear * ty;
     torque_i[q] = radius[i] * f_shear + moment;
     torque_j[q] = radius[j] * f_shear - moment;
   }
+#pragma omp for schedule(static)
+  for (std::int64_t q = 0; q < n; ++q) {
+    broke[q] = BondBreak::intact;
+    if (!exact[q]) continue;
+    const double sigma_w = PerBondFloor ? a.bond_water_pressure[q] : a.water_pressure;
+    const double normal_rate = normal_strain_rate[q], shear_rate = shear_strain_rate[q];
+    double rate = law.macroscopic_rate;
+    if (law.reference_rate)
+      rate = 1.0;
+    else if (law.mh.rate_measure == RateMeasure::bond_normal)
+      rate = normal_rate * law.rate_to_percent_per_min;
+    else if (law.mh.rate_measure == RateMeasure::bond_equivalent)
+      rate = std::hypot(normal_rate, shear_rate) * law.rate_to_percent_per_min;
+    const material::BondNormalStrength r = material::bond_normal_strength(
+        width[q], lz, material::bond_strength_limits(sigma_w, rate, law.mh));
+    const double fn = normal_force[q], fs = shear_force[q], m = moment_store[q];
+    const double xf = material::envelope_factor(fn, r.tension, r.compression);
+    const BondBreak failure = material::classify_bond_failure(
+        fn, fs, m, r.tension, r.compression, shear_factor[q] * xf, rolling_factor[q] * xf);
+    if (failure == BondBreak::intact) continue;
+    broke[q] = failure;
+    normal_force[q] = force_x[q] = force_y[q] = torque_i[q] = torque_j[q] = 0.0;
+    if constexpr (Energy) fn_damp[q] = fs_damp[q] = m_damp[q] = 0.0;
+  }
+}
+
+template <bool Damping, bool Energy = false> void bond_forces(const BondForceArgs& a) {
+  if (a.bond_water_pressure)
+    bond_forces_pass<Damping, Energy, true>(a);
+  else
+    bond_forces_pass<Damping, Energy, false>(a);
 }
 
 } // namespace mhdem::contact
