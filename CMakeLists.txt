@@ -44,6 +44,15 @@ add_custom_target(mhdem_version
   BYPRODUCTS ${MHDEM_VERSION_HEADER}
   COMMENT "Recording git describe")
 
+# Options of every translation unit that instantiates the force kernels: the engine's
+# src/scene/step_pipeline.cpp and the unit tests that call the kernels directly (so that they test
+# the same, vectorised code). GCC's generic tuning for x86-64-v3 never emits AVX2 gathers, and
+# with errno semantics every sqrt keeps a branch to libm: either keeps the bond pass (indexed
+# reads of both disks) scalar. Not project-wide: there -fno-math-errno changed a 300-disk bonded
+# run's results (the first bond break one step later; where is not traced), while confined to
+# these files results stay bitwise the same (docs/performance.md, round 2b).
+set(MHDEM_KERNEL_COMPILE_OPTIONS -fno-math-errno
+    -mtune-ctrl=use_gather_2parts,use_gather_4parts,use_gather)
 add_subdirectory(engine)
 # Optional parts, each added once its directory has a CMakeLists.txt.
 foreach(part render tools)

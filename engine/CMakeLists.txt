@@ -41,14 +41,9 @@ add_library(mhdem_core STATIC
   src/fluid/boundary_pressure.cpp
 )
 target_link_libraries(mhdem_core PUBLIC mhdem_headers OpenMP::OpenMP_CXX Eigen3::Eigen)
-# The force kernels are instantiated here. GCC's generic tuning (x86-64-v3) never emits AVX2
-# gathers, and with errno semantics every sqrt carries a branch to libm, so the bond pass
-# (indexed reads of both disks) would stay scalar: allow both in this file only. Not globally:
-# project-wide, -fno-math-errno changed a 300-disk bonded run's results (the first bond break one
-# step later; where is not traced), while with it here only they stay bitwise the same
-# (docs/performance.md, round 2).
+# The force kernels are instantiated here (MHDEM_KERNEL_COMPILE_OPTIONS: top-level CMakeLists).
 set_source_files_properties(src/scene/step_pipeline.cpp PROPERTIES COMPILE_OPTIONS
-  "-fno-math-errno;-mtune-ctrl=use_gather_2parts,use_gather_4parts,use_gather")
+  "${MHDEM_KERNEL_COMPILE_OPTIONS}")
 
 # Edges: YAML scenes, CSV particles, HDF5 results.
 add_library(mhdem_io STATIC

@@ -5,9 +5,10 @@ mhdem-validate and the figure) is built again through workflow/profiles/slurm, e
     check_slurm.py ROOT BUILD SLURM_DIR
 
 SLURM_DIR holds a cluster started by scripts/slurm-local (the CTest fixture starts and stops it).
-The outputs already exist after the smoke profile, so the three rules are forced to run again;
-their results must then be those of the local run, byte for byte (mhdem-validate is
-deterministic), which shows that the jobs really ran on the cluster and not a stale copy.
+The outputs already exist after the smoke profile, so the three rules are forced to run again.
+That SLURM ran them is shown by Snakemake's sbatch job ids and a SLURM log per job written during
+this run; the rewritten results must equal the local run's byte for byte (mhdem-validate is
+deterministic), so the cluster jobs ran the same tools on the same inputs.
 """
 import os
 import re
@@ -32,8 +33,14 @@ def main(root, build, slurm_dir):
     start = time.time()
     cmd = ["/usr/bin/snakemake", "validation", "--profile", "workflow/profiles/slurm",
            "--forcerun", *FORCED, "--config", "profile=smoke", f"build_dir={build}"]
-    run = subprocess.run(cmd, cwd=root, env=env, capture_output=True, text=True, timeout=1200)
-    log = run.stdout + run.stderr
+    run = subprocess.Popen(cmd, cwd=root, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                           text=True)
+    try:
+        log, _ = run.communicate(timeout=900)  # about 50 s here; far more means a stuck job
+    except subprocess.TimeoutExpired:
+        run.terminate()  # SIGTERM: Snakemake cancels its cluster jobs (cluster-cancel) and unlocks
+        log, _ = run.communicate(timeout=120)
+        raise AssertionError(f"snakemake through SLURM did not finish in 900 s:\n{log[-4000:]}")
     assert run.returncode == 0, f"snakemake through SLURM failed ({run.returncode}):\n{log[-4000:]}"
 
     # Snakemake prints, per job, "Submitted job J with external jobid 'ID'." (sbatch --parsable).
@@ -42,7 +49,8 @@ def main(root, build, slurm_dir):
     logs = os.path.join(root, "results", "slurm-logs")
     for rule in FORCED:
         found = [f for f in os.listdir(logs) if re.fullmatch(rf"{rule}-(\d+)\.out", f)
-                 and f.split("-")[-1][:-4] in external]
+                 and f.split("-")[-1][:-4] in external
+                 and os.path.getmtime(os.path.join(logs, f)) >= start]
         assert len(found) == 1, f"{rule}: no SLURM log of this run in {logs} (jobs {external})"
         print(f"{rule}: SLURM job {found[0][len(rule) + 1:-4]}")
 

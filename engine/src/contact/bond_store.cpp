@@ -1,6 +1,7 @@
 #include "contact/bond_store.hpp"
 
 #include <algorithm>
+#include <array>
 
 namespace mhdem::contact {
 
@@ -75,6 +76,9 @@ void BondStore::index(std::size_t particle_count) {
 }
 
 std::size_t BondStore::remove_broken() {
+  // The energy kernels' dashpot parts (sized only with `record: [energy]`) are read after the
+  // removal (Simulation::account_energy), so they move with their bonds.
+  const std::array<std::vector<double>*, 3> energy_columns{&fn_damp, &fs_damp, &m_damp};
   std::size_t kept = 0;
   const std::size_t n = size();
   for (std::size_t k = 0; k < n; ++k) {
@@ -83,6 +87,8 @@ std::size_t BondStore::remove_broken() {
       i[kept] = i[k];
       j[kept] = j[k];
       for_each_column(*this, [&](std::vector<double>& v) { v[kept] = v[k]; });
+      for (auto* v : energy_columns)
+        if (v->size() == n) (*v)[kept] = (*v)[k];
     }
     broke[kept] = BondBreak::intact;
     ++kept;
@@ -92,6 +98,8 @@ std::size_t BondStore::remove_broken() {
   broke.resize(kept);
   needs_exact_check.resize(kept);
   for_each_column(*this, [&](std::vector<double>& v) { v.resize(kept); });
+  for (auto* v : energy_columns)
+    if (v->size() == n) v->resize(kept);
   return n - kept;
 }
 

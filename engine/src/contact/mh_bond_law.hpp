@@ -210,9 +210,15 @@ void bond_forces_pass(const BondForceArgs& a) {
       const double cn = damping_ratio * 2.0 * std::sqrt(meff * kn_particle);
       const double w = common_radius(radius[i], radius[j]) * rolling_beta;
       const bool apart = d >= radius[i] + radius[j];
-      f_normal += apart ? cn * approach_rate : 0.0;
-      f_shear -= apart ? damping_ratio * 2.0 * std::sqrt(meff * ks_particle) * slip_rate : 0.0;
-      moment -= apart ? w * w * cn / 12.0 * rotation_rate : 0.0;
+      // Each sum as the single-pass kernel wrote it (x += a * b), then a select: the same
+      // contraction into an FMA as before, so the vectorised pass stays bitwise identical.
+      const double fn_damped = f_normal + cn * approach_rate;
+      const double fs_damped =
+          f_shear - damping_ratio * 2.0 * std::sqrt(meff * ks_particle) * slip_rate;
+      const double m_damped = moment - w * w * cn / 12.0 * rotation_rate;
+      f_normal = apart ? fn_damped : f_normal;
+      f_shear = apart ? fs_damped : f_shear;
+      moment = apart ? m_damped : moment;
     }
     if constexpr (Energy) {
       fn_damp[q] = f_normal - fn;

@@ -107,6 +107,7 @@ TEST(DeclaredEffects, NoBondStateWithoutTheBondsEffect) {
                         &b.ks,
                         &b.kr,
                         &b.width,
+                        &b.inv_width,
                         &b.mean_thickness,
                         &b.min_thickness,
                         &b.area,
@@ -127,6 +128,7 @@ TEST(DeclaredEffects, NoBondStateWithoutTheBondsEffect) {
                         &b.m_damp})
     expect_unallocated(*v, "bond state");
   expect_unallocated(b.broke, "broke");
+  expect_unallocated(b.needs_exact_check, "needs_exact_check");
   expect_unallocated(b.breaks, "breaks");
   expect_unallocated(b.bonds_of_particle, "bonds_of_particle");
   EXPECT_EQ(sim.pipeline().bond_kernel, nullptr);
