@@ -21,10 +21,7 @@ find_package(OpenMP REQUIRED)
 # Flags for project code only (no global flags): warnings, architecture, sanitizers.
 add_library(mhdem_project_options INTERFACE)
 target_compile_features(mhdem_project_options INTERFACE cxx_std_20)
-# -fno-trapping-math: no code traps on a floating-point exception; without it a multiplication
-# under a condition may not be computed for all lanes, which keeps the force kernels from
-# vectorising. Values are unchanged (same IEEE operations; checked bitwise on bonded runs).
-target_compile_options(mhdem_project_options INTERFACE -Wall -Wextra -Werror -fno-trapping-math
+target_compile_options(mhdem_project_options INTERFACE -Wall -Wextra -Werror
   $<$<CONFIG:Release>:-O3> $<$<CONFIG:RelWithDebInfo>:-O3 -fno-omit-frame-pointer>)
 if(MHDEM_NATIVE)
   target_compile_options(mhdem_project_options INTERFACE -march=native)
@@ -44,14 +41,14 @@ add_custom_target(mhdem_version
   BYPRODUCTS ${MHDEM_VERSION_HEADER}
   COMMENT "Recording git describe")
 
-# Options of every translation unit that instantiates the force kernels: the engine's
-# src/scene/step_pipeline.cpp and the unit tests that call the kernels directly (so that they test
-# the same, vectorised code). GCC's generic tuning for x86-64-v3 never emits AVX2 gathers, and
-# with errno semantics every sqrt keeps a branch to libm: either keeps the bond pass (indexed
-# reads of both disks) scalar. Not project-wide: there -fno-math-errno changed a 300-disk bonded
-# run's results (the first bond break one step later; where is not traced), while confined to
-# these files results stay bitwise the same (docs/performance.md, round 2b).
-set(MHDEM_KERNEL_COMPILE_OPTIONS -fno-math-errno
+# Options of the one translation unit that instantiates the MH bond force pass,
+# engine/src/contact/bond_kernels.cpp (every caller, the unit tests included, runs it). GCC 12 vectorises the pass only with all three: gathers (its generic
+# tuning for x86-64-v3 never emits them, and the pass reads both disks by index), no errno
+# semantics (else every sqrt keeps a branch to libm) and no trapping math (else a multiplication
+# under a condition is not computed for every lane). Confined to these files: project-wide they
+# changed results elsewhere (an elastic packing's energy trace, a 300-disk bonded run's first
+# bond break), while here results stay bitwise the same (docs/performance.md, round 2b).
+set(MHDEM_KERNEL_COMPILE_OPTIONS -fno-math-errno -fno-trapping-math
     -mtune-ctrl=use_gather_2parts,use_gather_4parts,use_gather)
 add_subdirectory(engine)
 # Optional parts, each added once its directory has a CMakeLists.txt.

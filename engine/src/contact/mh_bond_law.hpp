@@ -263,4 +263,11 @@ template <bool Damping, bool Energy = false> void bond_forces(const BondForceArg
     bond_forces_pass<Damping, Energy, false>(a);
 }
 
+// Instantiated in bond_kernels.cpp only (compiled to vectorise the first pass), so that every
+// caller, the unit tests included, runs that code.
+extern template void bond_forces<false, false>(const BondForceArgs&);
+extern template void bond_forces<false, true>(const BondForceArgs&);
+extern template void bond_forces<true, false>(const BondForceArgs&);
+extern template void bond_forces<true, true>(const BondForceArgs&);
+
 } // namespace mhdem::contact
