@@ -114,8 +114,9 @@ TEST(ElasticBox, NoSecularDriftAndSecondOrderFluctuation) {
   const EnergyTrace fine = run(s, init, 0.5 * dt, 200000);
   const double ratio = coarse.rms_fluctuation() / fine.rms_fluctuation();
   RecordProperty("fluctuation_ratio", std::to_string(ratio));
-  // Second order: 4 for a halved step (measured 3.95-4.16 here); the band allows for the slightly
-  // different sampling phases of the two runs.
+  // Second order: 4 for a halved step (measured 3.95-4.16 when written, 3.60 with the engine of
+  // commits 405e586 to 6e4ef88); the band allows for the slightly different sampling phases of
+  // the two runs.
   EXPECT_GT(ratio, 3.5);
   EXPECT_LT(ratio, 4.5);
 }
