@@ -5,6 +5,10 @@
 add_executable(mhdem-material mhdem_material.cpp)
 target_link_libraries(mhdem-material PRIVATE mhdem_io mhdem_core)
 
+# The Fig. 7 set-ups, one copy for the tool (curves) and tests/validation (assertions).
+add_library(mhdem_validation_cases STATIC cases/settling_case.cpp cases/terzaghi_case.cpp)
+target_include_directories(mhdem_validation_cases PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mhdem_validation_cases PUBLIC mhdem_core)
+
 add_executable(mhdem-validate mhdem_validate.cpp validate_settling.cpp validate_terzaghi.cpp)
-target_include_directories(mhdem-validate PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mhdem-validate PRIVATE mhdem_core)
+target_link_libraries(mhdem-validate PRIVATE mhdem_validation_cases)

@@ -1,6 +1,6 @@
 // mhdem-validate: the verification runs of paper Fig. 7 (physics.md §6.8) as CSV for the
-// workflow. The set-ups are copies of tests/validation/test_settling.cpp and test_terzaghi.cpp
-// (the tests assert; this tool only writes the curves). Keep the two in step.
+// workflow. The set-ups are tools/cases/, shared with tests/validation/test_settling.cpp and
+// test_terzaghi.cpp (the tests assert; this tool only writes the curves).
 //
 //   mhdem-validate settling [--reynolds 0.1,10,500] -o OUT.csv
 //   mhdem-validate terzaghi [--seed 7] -o OUT.csv

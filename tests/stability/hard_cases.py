@@ -16,7 +16,9 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
 import stability_checks as checks  # noqa: E402
+from snapshot_source import snapshot_source  # noqa: E402
 
 # The study's calibration (docs/calibration.md), as in configs/scenes/undrained_cyclic_mhbs.yaml.
 def mh(temperature=283.0, q_ref=1.5e7):
@@ -48,16 +50,8 @@ def activate(saturation=0.25):
 
 def from_specimen(work, stage="c02"):
     """particles + walls of the shared specimen's end snapshot of `stage`."""
-    path = os.path.join(work, "specimen.h5")
-    with h5py.File(path, "r") as f:
-        for key in sorted(f["snapshots"].keys(), key=int):
-            s = f["snapshots"][key]
-            if s.attrs["label"] == "end" and s.attrs["stage"] == stage:
-                left, right, bottom, top = s["walls/position"][()]
-                return (f"particles: {{source: snapshot, file: {path}, snapshot: {key}}}\n"
-                        f"walls: {{x_min: {left!r}, x_max: {right!r}, y_min: {bottom!r}, "
-                        f"y_max: {top!r}}}\n")
-    raise SystemExit(f"{path}: no end snapshot of stage {stage} (run the specimen case first)")
+    return snapshot_source(os.path.join(work, "specimen.h5"), stage,
+                           " (run the specimen case first)")
 
 
 def ucm(count, dmin=6.0e-3, dmax=9.0e-3, void_ratio=0.25):

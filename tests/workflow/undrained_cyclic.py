@@ -25,6 +25,9 @@ import sys
 import h5py
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from snapshot_source import snapshot_source  # noqa: E402
+
 CSR = 0.3           # q_cyc = 2 CSR sigma'_c (physics.md §7.3 "dynamic stress ratio 0.3")
 GRID_CYCLES = 2     # cycles compared between lumped and grid mode
 MAX_CYCLES = 30     # physics.md §7.3 default N_cyc
@@ -42,19 +45,6 @@ def run(mhdem, work, name, text):
     result = os.path.join(work, name + ".h5")
     subprocess.run([mhdem, "run", scene, "-o", result, "--quiet"], check=True)
     return result
-
-
-def snapshot_source(path, stage):
-    """particles/walls YAML for the end snapshot of `stage` in result `path`."""
-    with h5py.File(path, "r") as f:
-        for key in sorted(f["snapshots"].keys(), key=int):
-            s = f["snapshots"][key]
-            if s.attrs["label"] == "end" and s.attrs["stage"] == stage:
-                left, right, bottom, top = s["walls/position"][()]
-                return (f"particles: {{source: snapshot, file: {path}, snapshot: {key}}}\n"
-                        f"walls: {{x_min: {left!r}, x_max: {right!r}, y_min: {bottom!r}, "
-                        f"y_max: {top!r}}}\n")
-    raise SystemExit(f"{path}: no end snapshot of stage {stage}")
 
 
 def cyclic_stage(cycles):

@@ -42,7 +42,7 @@ rule accuracy_specimen:
         "{params.py} {params.make_scene} specimen {output.scene} --study {input.study} "
         "--profile {params.profile} --particles {wildcards.n} && "
         "OMP_NUM_THREADS={threads} OMP_WAIT_POLICY=passive {params.mhdem} run {output.scene} "
-        "-o {output.h5} --threads {threads} --quiet > {log} 2>&1"
+        "-o {output.h5} --threads {threads} > {log} 2>&1"
 
 
 rule accuracy_run:
@@ -80,7 +80,7 @@ rule accuracy_run:
         "--fluid {wildcards.fluid} --coupling {wildcards.c} --cycles {params.cycles} "
         "--q-cyc-fraction {params.fraction} && "
         "OMP_NUM_THREADS={threads} OMP_WAIT_POLICY=passive {params.mhdem} run {output.scene} "
-        "-o {output.h5} --threads {threads} --quiet --timings > {log} 2>&1"
+        "-o {output.h5} --threads {threads} --timings > {log} 2>&1"
 
 
 rule accuracy_table:

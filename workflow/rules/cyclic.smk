@@ -29,7 +29,7 @@ rule sand_cyclic:
         "--profile {params.profile} --source {input.source} --qf-from {input.qf} "
         "--sigma {wildcards.sig} {params.record} && "
         "OMP_NUM_THREADS={threads} OMP_WAIT_POLICY=passive {params.mhdem} run {output.scene} "
-        "-o {output.h5} --threads {threads} --quiet > {log} 2>&1"
+        "-o {output.h5} --threads {threads} > {log} 2>&1"
 
 
 rule mhbs_cyclic:
@@ -59,4 +59,4 @@ rule mhbs_cyclic:
         "--profile {params.profile} --source {input.source} --qf-from {input.qf} --T {wildcards.T} "
         "--S {params.S} --sigma {wildcards.sig} {params.record} && "
         "OMP_NUM_THREADS={threads} OMP_WAIT_POLICY=passive {params.mhdem} run {output.scene} "
-        "-o {output.h5} --threads {threads} --quiet > {log} 2>&1"
+        "-o {output.h5} --threads {threads} > {log} 2>&1"

@@ -25,7 +25,7 @@ rule sand_monotonic:
         "{params.py} {params.make_scene} sand_monotonic {output.scene} --study {input.study} "
         "--profile {params.profile} --source {input.source} --sigma {wildcards.sig} && "
         "OMP_NUM_THREADS={threads} OMP_WAIT_POLICY=passive {params.mhdem} run {output.scene} "
-        "-o {output.h5} --threads {threads} --quiet > {log} 2>&1"
+        "-o {output.h5} --threads {threads} > {log} 2>&1"
 
 
 rule mhbs_monotonic:
@@ -54,4 +54,4 @@ rule mhbs_monotonic:
         "--profile {params.profile} --source {input.source} --T {wildcards.T} --S {params.S} "
         "--sigma {wildcards.sig} && "
         "OMP_NUM_THREADS={threads} OMP_WAIT_POLICY=passive {params.mhdem} run {output.scene} "
-        "-o {output.h5} --threads {threads} --quiet > {log} 2>&1"
+        "-o {output.h5} --threads {threads} > {log} 2>&1"

@@ -26,7 +26,7 @@ rule specimen:
         "{params.py} {params.make_scene} specimen {output.scene} --study {input.study} "
         "--profile {params.profile} && "
         "OMP_NUM_THREADS={threads} OMP_WAIT_POLICY=passive {params.mhdem} run {output.scene} "
-        "-o {output.h5} --threads {threads} --quiet > {log} 2>&1"
+        "-o {output.h5} --threads {threads} > {log} 2>&1"
 
 
 rule sand_consolidate:
@@ -53,4 +53,4 @@ rule sand_consolidate:
         "{params.py} {params.make_scene} sand_consolidate {output.scene} --study {input.study} "
         "--profile {params.profile} --source {input.specimen} --sigma {wildcards.sig} && "
         "OMP_NUM_THREADS={threads} OMP_WAIT_POLICY=passive {params.mhdem} run {output.scene} "
-        "-o {output.h5} --threads {threads} --quiet > {log} 2>&1"
+        "-o {output.h5} --threads {threads} > {log} 2>&1"

@@ -40,13 +40,7 @@ Scene bonded_cyclic_scene(FluidMode mode) {
   s.outputs.record.saturation = true;
   s.outputs.record.fabric = true;
   s.stages.clear();
-  Stage c;
-  c.name = "compress";
-  c.kind = StageKind::move_walls;
-  c.wall_velocity = {0.5, -0.5, 1.0, -1.0};
-  c.local_damping = 0.7;
-  c.end.porosity = 0.22;
-  c.max_steps = 400000;
+  const Stage c = test::compress_stage(0.22);
   Stage a;
   a.name = "activate";
   a.kind = StageKind::activate_bonds;

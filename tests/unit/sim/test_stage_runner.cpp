@@ -23,13 +23,7 @@ Scene compress_scene() {
   s.effects.viscous_damping = true;
   s.effects.rolling_resistance = true;
   s.stages.clear();
-  Stage c;
-  c.name = "compress";
-  c.kind = StageKind::move_walls;
-  c.wall_velocity = {0.5, -0.5, 1.0, -1.0};
-  c.local_damping = 0.7;
-  c.end.porosity = 0.2;
-  c.max_steps = 400000;
+  const Stage c = test::compress_stage(0.2);
   Stage r;
   r.name = "relax";
   r.kind = StageKind::relax;
