@@ -6,6 +6,7 @@
 #include <numbers>
 #include <vector>
 
+#include "cases/terzaghi_case.hpp"
 #include "fluid/drag_law.hpp"
 #include "fluid/grid_solver.hpp"
 
@@ -92,16 +93,6 @@ TEST(GridSolver, CompressedClosedBoxConservesMassAndFollowsTheEos) {
   EXPECT_NEAR(rise, eos.bulk_modulus(kP0) * (v0 - fluid_volume) / fluid_volume, 5e-3 * rise);
 }
 
-// Terzaghi's degree of consolidation U(T_v) for a layer drained on one face.
-double terzaghi_degree(double tv) {
-  double remaining = 0.0;
-  for (int m = 0; m < 200; ++m) {
-    const double big_m = kPi * (2 * m + 1) / 2;
-    remaining += 2.0 / (big_m * big_m) * std::exp(-big_m * big_m * tv);
-  }
-  return 1.0 - remaining;
-}
-
 // (b) 1D consolidation of the pore fluid in a rigid skeleton: a 1 x 30 column drained at the top,
 // impermeable at the bottom, starting at p0 + u0.
 TEST(GridSolver, PressureDiffusionFollowsTerzaghi) {
@@ -135,7 +126,7 @@ TEST(GridSolver, PressureDiffusionFollowsTerzaghi) {
     const int target = static_cast<int>(std::lround(tv / dtv));
     for (; step < target; ++step) solver.advance(dt, still_box(kCell, height), disks.view());
     const double measured = 1.0 - (solver.mean_pressure() - kP0) / u0;
-    const double exact = terzaghi_degree(tv);
+    const double exact = cases::terzaghi_degree(tv); // one face drained
     // 3 %: 30 cells and backward Euler at dT_v = 1e-4 (measured errors are far smaller, see the
     // printed values; the tolerance is the acceptance of the team).
     EXPECT_NEAR(measured, exact, 0.03 * exact) << "T_v = " << tv;
