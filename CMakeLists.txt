@@ -41,14 +41,14 @@ add_custom_target(mhdem_version
   BYPRODUCTS ${MHDEM_VERSION_HEADER}
   COMMENT "Recording git describe")
 
-# Options of the one translation unit that instantiates the MH bond force pass,
-# engine/src/contact/bond_kernels.cpp (every caller, the unit tests included, runs it). GCC 12
-# vectorises the pass only with all three: gathers (its generic tuning for x86-64-v3 never emits
-# them, and the pass reads both disks by index), no errno
-# semantics (else every sqrt keeps a branch to libm) and no trapping math (else a multiplication
-# under a condition is not computed for every lane). Confined to this file: project-wide they
-# changed results elsewhere (an elastic packing's energy trace, a 300-disk bonded run's first
-# bond break), while here results stay bitwise the same (docs/performance.md, round 2b).
+# Options of the two translation units that instantiate the MH bond and the unbonded pair force
+# passes, engine/src/contact/{bond,pair}_kernels.cpp (every caller, the unit tests included, runs
+# them). GCC 12 vectorises the passes only with all three: gathers (its generic tuning for
+# x86-64-v3 never emits them, and the passes read both disks by index), no errno semantics (else
+# every sqrt keeps a branch to libm) and no trapping math (else a multiplication under a condition
+# is not computed for every lane). Confined to these files: project-wide they changed results
+# elsewhere (an elastic packing's energy trace, a 300-disk bonded run's first bond break), while
+# here results stay bitwise the same (docs/performance.md, rounds 2b and 3).
 set(MHDEM_KERNEL_COMPILE_OPTIONS -fno-math-errno -fno-trapping-math
     -mtune-ctrl=use_gather_2parts,use_gather_4parts,use_gather)
 add_subdirectory(engine)

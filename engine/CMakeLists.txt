@@ -29,6 +29,7 @@ add_library(mhdem_core STATIC
   src/protocol/bond_activation.cpp
   src/contact/bond_store.cpp
   src/contact/bond_kernels.cpp
+  src/contact/pair_kernels.cpp
   src/material/mh_modulus.cpp
   src/material/mh_strength.cpp
   src/material/bond_geometry.cpp
@@ -42,9 +43,10 @@ add_library(mhdem_core STATIC
   src/fluid/boundary_pressure.cpp
 )
 target_link_libraries(mhdem_core PUBLIC mhdem_headers OpenMP::OpenMP_CXX Eigen3::Eigen)
-# The bond force pass is instantiated here only (MHDEM_KERNEL_COMPILE_OPTIONS: top-level
-# CMakeLists).
-set_source_files_properties(src/contact/bond_kernels.cpp PROPERTIES COMPILE_OPTIONS
+# The bond and pair force passes are instantiated here only (MHDEM_KERNEL_COMPILE_OPTIONS:
+# top-level CMakeLists).
+set_source_files_properties(src/contact/bond_kernels.cpp src/contact/pair_kernels.cpp
+  PROPERTIES COMPILE_OPTIONS
   "${MHDEM_KERNEL_COMPILE_OPTIONS}")
 
 # Edges: YAML scenes, CSV particles, HDF5 results.

@@ -16,7 +16,8 @@ done
 command -v lmp >/dev/null || { echo "bench/lammps/compare.sh: lmp not found (install the Debian package lammps)" >&2; exit 2; }
 py=/usr/bin/python3
 bin="${MHDEM_BIN:-${MHDEM_BUILD_DIR:-$root/build}/bin/mhdem}"
-work="${MHDEM_BUILD_DIR:-$root/build}/bench"
+# Absolute, as in scripts/bench: the scenes resolve particles.file relative to their own folder.
+work="$(realpath -m "${MHDEM_BUILD_DIR:-$root/build}")/bench"
 mkdir -p "$work/lammps"
 [ -f "$work/pack6000.h5" ] || "$root/scripts/bench" --case dense6000 --threads 1 --steps 10 >/dev/null
 case "$case_name" in

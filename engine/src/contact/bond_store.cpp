@@ -21,10 +21,7 @@ template <typename F> void for_each_column(BondStore& b, F&& f) {
   f(b.normal_displacement);
   f(b.shear_force);
   f(b.moment);
-  f(b.force_x);
-  f(b.force_y);
-  f(b.torque_i);
-  f(b.torque_j);
+  f(b.load);
   f(b.normal_force);
   f(b.normal_strain_rate);
   f(b.shear_strain_rate);
@@ -45,9 +42,10 @@ void BondStore::add(std::int32_t a, std::int32_t b, const BondConstants& k) {
   area.push_back(k.area);
   shear_factor.push_back(k.shear_factor);
   rolling_factor.push_back(k.rolling_factor);
-  for (auto* v : {&normal_displacement, &shear_force, &moment, &force_x, &force_y, &torque_i,
-                  &torque_j, &normal_force, &normal_strain_rate, &shear_strain_rate})
+  for (auto* v : {&normal_displacement, &shear_force, &moment, &normal_force, &normal_strain_rate,
+                  &shear_strain_rate})
     v->push_back(0.0);
+  load.push_back(PairLoad{});
   broke.push_back(BondBreak::intact);
   needs_exact_check.push_back(0);
 }
@@ -86,7 +84,7 @@ std::size_t BondStore::remove_broken() {
     if (kept != k) {
       i[kept] = i[k];
       j[kept] = j[k];
-      for_each_column(*this, [&](std::vector<double>& v) { v[kept] = v[k]; });
+      for_each_column(*this, [&](auto& v) { v[kept] = v[k]; });
       for (auto* v : energy_columns)
         if (v->size() == n) (*v)[kept] = (*v)[k];
     }
@@ -97,7 +95,7 @@ std::size_t BondStore::remove_broken() {
   j.resize(kept);
   broke.resize(kept);
   needs_exact_check.resize(kept);
-  for_each_column(*this, [&](std::vector<double>& v) { v.resize(kept); });
+  for_each_column(*this, [&](auto& v) { v.resize(kept); });
   for (auto* v : energy_columns)
     if (v->size() == n) v->resize(kept);
   return n - kept;
@@ -108,7 +106,7 @@ void BondStore::clear() {
   j.clear();
   broke.clear();
   needs_exact_check.clear();
-  for_each_column(*this, [](std::vector<double>& v) { v.clear(); });
+  for_each_column(*this, [](auto& v) { v.clear(); });
   breaks.clear();
   activated = 0;
 }

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "contact/pair_load.hpp"
 #include "material/bond_geometry.hpp"
 #include "material/bond_resistance.hpp"
 
@@ -66,7 +67,7 @@ public:
   std::vector<double> normal_displacement, shear_force, moment;
   // Written by the force pass every step: the force of the bond part plus the dashpots the bond
   // carries while the disks are apart; bond strain rates |u_n'|/t and |u_s'|/t [1/s].
-  std::vector<double> force_x, force_y, torque_i, torque_j;
+  std::vector<PairLoad> load;
   std::vector<double> normal_force; // bond part F_n^b, compression + [N]
   std::vector<double> normal_strain_rate, shear_strain_rate;
   std::vector<BondBreak> broke; // set by the force pass in the step a bond breaks

@@ -32,9 +32,9 @@ void ContactStore::rebuild(std::vector<std::int32_t> new_i, std::vector<std::int
   j = std::move(new_j);
   history = std::move(h);
   constants.clear();
-  for (auto* v :
-       {&force_x, &force_y, &torque_i, &torque_j, &normal_force, &shear_force_total, &moment_total})
-    v->assign(n, 0.0);
+  needs_scalar_pass.clear();
+  load.assign(n, PairLoad{});
+  for (auto* v : {&normal_force, &shear_force_total, &moment_total}) v->assign(n, 0.0);
   build_particle_index(particle_count);
 }
 

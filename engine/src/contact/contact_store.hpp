@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "contact/pair_load.hpp"
+
 namespace mhdem::contact {
 
 // Per-step energy bookkeeping of the force pass (only with `record: [energy]`, see
@@ -25,8 +27,9 @@ struct PairHistory {
   std::vector<double> shear_force;    // F_s^p spring part [N]
   std::vector<double> rolling_moment; // M^p spring part [N*m]
   std::vector<double> delta_max;      // largest overlap this contact episode [m]
-  // 1 once the MH bond of this pair has broken: the pair then slides with mu^b (§1.6).
-  std::vector<std::uint8_t> bond_broken;
+  // 1 once the MH bond of this pair has broken: the pair then slides with mu^b (§1.6). int32, not
+  // a byte: the vectorised force pass reads it in lanes as wide as its pair indices.
+  std::vector<std::int32_t> bond_broken;
 };
 
 class ContactStore {
@@ -36,12 +39,11 @@ public:
   PairHistory history;
 
   // Per pair, written by the force pass every step.
-  std::vector<double> force_x, force_y;   // force on i [N] (j gets the opposite)
-  std::vector<double> torque_i, torque_j; // [N*m]
-  std::vector<double> normal_force;       // total, compression + [N]
-  std::vector<double> shear_force_total;  // spring + dashpot [N]
-  std::vector<double> moment_total;       // rolling spring + dashpot [N*m]
-  ContactWork work;                       // energy kernels only
+  std::vector<PairLoad> load;            // force on i (j gets the opposite), torques
+  std::vector<double> normal_force;      // total, compression + [N]
+  std::vector<double> shear_force_total; // spring + dashpot [N]
+  std::vector<double> moment_total;      // rolling spring + dashpot [N*m]
+  ContactWork work;                      // energy kernels only
 
   // Per pair, constants of the force law that depend only on the two disks and the contact
   // parameters (filled by contact::prepare_pair_constants after a rebuild; cleared by rebuild).
@@ -53,7 +55,31 @@ public:
     double km;         // rolling stiffness K_m
     double cn, cs, cm; // normal, shear and rolling dashpot coefficients
   };
-  std::vector<Constants> constants;
+  // Stored as columns, one per field: the vectorised force pass loads 4 pairs of each at once.
+  struct ConstantColumns {
+    std::vector<double> ri, rj, rbar, km, cn, cs, cm;
+    std::size_t size() const { return ri.size(); }
+    void resize(std::size_t n) {
+      for (auto* v : {&ri, &rj, &rbar, &km, &cn, &cs, &cm}) v->resize(n);
+    }
+    void clear() { resize(0); }
+    void set(std::size_t q, const Constants& c) {
+      ri[q] = c.ri;
+      rj[q] = c.rj;
+      rbar[q] = c.rbar;
+      km[q] = c.km;
+      cn[q] = c.cn;
+      cs[q] = c.cs;
+      cm[q] = c.cm;
+    }
+    Constants get(std::size_t q) const {
+      return {ri[q], rj[q], rbar[q], km[q], cn[q], cs[q], cm[q]};
+    }
+  };
+  ConstantColumns constants;
+  // Per pair, per-step scratch of the vectorised force pass (sized with `constants`): 1 where the
+  // scalar pass must do the pair. int32: the pass's lane width.
+  std::vector<std::int32_t> needs_scalar_pass;
 
   // Per particle, the pairs that touch it (CSR): entries encode pair*2 + (0 for i side, 1 for j).
   std::vector<std::int32_t> pairs_of_particle_offset, pairs_of_particle;

@@ -159,9 +159,8 @@ void bond_forces_pass(const BondForceArgs& a) {
                 *const shear_force = b.shear_force.data(), *const moment_store = b.moment.data(),
                 *const normal_strain_rate = b.normal_strain_rate.data(),
                 *const shear_strain_rate = b.shear_strain_rate.data(),
-                *const normal_force = b.normal_force.data(), *const force_x = b.force_x.data(),
-                *const force_y = b.force_y.data(), *const torque_i = b.torque_i.data(),
-                *const torque_j = b.torque_j.data();
+                *const normal_force = b.normal_force.data();
+  PairLoad* const load = b.load.data();
   [[maybe_unused]] double *const fn_damp = b.fn_damp.data(), *const fs_damp = b.fs_damp.data(),
                                  *const m_damp = b.m_damp.data();
   BondBreak* const broke = b.broke.data();
@@ -225,10 +224,10 @@ void bond_forces_pass(const BondForceArgs& a) {
       fs_damp[q] = f_shear - fs;
       m_damp[q] = moment - m;
     }
-    force_x[q] = -f_normal * nx + f_shear * tx;
-    force_y[q] = -f_normal * ny + f_shear * ty;
-    torque_i[q] = radius[i] * f_shear + moment;
-    torque_j[q] = radius[j] * f_shear - moment;
+    load[q].fx = -f_normal * nx + f_shear * tx;
+    load[q].fy = -f_normal * ny + f_shear * ty;
+    load[q].torque[0] = radius[i] * f_shear + moment;
+    load[q].torque[1] = radius[j] * f_shear - moment;
   }
 #pragma omp for schedule(static)
   for (std::int64_t q = 0; q < n; ++q) {
@@ -251,7 +250,8 @@ void bond_forces_pass(const BondForceArgs& a) {
         fn, fs, m, r.tension, r.compression, shear_factor[q] * xf, rolling_factor[q] * xf);
     if (failure == BondBreak::intact) continue;
     broke[q] = failure;
-    normal_force[q] = force_x[q] = force_y[q] = torque_i[q] = torque_j[q] = 0.0;
+    normal_force[q] = 0.0;
+    load[q] = PairLoad{};
     if constexpr (Energy) fn_damp[q] = fs_damp[q] = m_damp[q] = 0.0;
   }
 }

@@ -3,7 +3,11 @@
 // branch on flags; scene::build_pipeline picks the instantiation once.
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+
+#include <omp.h>
 
 #include "contact/bond_store.hpp"
 #include "contact/contact_parameters.hpp"
@@ -44,83 +48,208 @@ inline void prepare_pair_constants(const ParticleSet& p, ContactStore& c,
                                    const ContactParameters& k) {
   const std::int64_t n = static_cast<std::int64_t>(c.size());
   c.constants.resize(c.size());
+  c.needs_scalar_pass.assign(c.size(), 0);
 #pragma omp parallel for schedule(static)
-  for (std::int64_t q = 0; q < n; ++q) c.constants[q] = pair_constants(p, c.i[q], c.j[q], k);
+  for (std::int64_t q = 0; q < n; ++q) c.constants.set(q, pair_constants(p, c.i[q], c.j[q], k));
 }
 
-// Physics.md §1.2 kinematics, §2 unbonded law, §3 dashpots. Writes per-pair forces; the gather
-// pass sums them per particle.
-// Bonds: pairs whose bond has broken slide with mu^b instead of mu^p (§1.6).
-// Energy: also writes the per-step work terms of each pair into `pairs->work` (sized by the
-// caller); the instantiation without it carries no trace of the bookkeeping.
-// Performance (docs/performance.md): the per-pair constants come from pairs->constants when it
-// is filled (no sqrt or division for them per step), and every parameter and array pointer is
-// read once into a local, so that the compiler need not reload them after each store.
-template <bool Rolling, bool Damping, bool Bonds, bool Energy = false>
-void pair_forces(const PairForceArgs& a) {
+// Everything the pair kernels read or write, read once into locals: the stores through double*
+// would otherwise make the compiler reload every parameter and array pointer after each one.
+struct PairKernelView {
+  const ParticleSet& p;
+  ContactStore& c;
+  const ContactParameters& k;
+  double dt, kn, kun, ks, beta, friction_p, friction_b;
+  bool have_constants;
+  const ContactStore::ConstantColumns& pc;
+  const double *px, *py, *pr, *pvx, *pvy, *pw;
+  const std::int32_t *ci, *cj;
+  double *h_fs, *h_m, *h_dmax;
+  const std::int32_t* h_broken;
+  PairLoad* o_load;
+  double *o_fn, *o_fs, *o_m;
+};
+
+inline PairKernelView pair_kernel_view(const PairForceArgs& a) {
   const ParticleSet& p = *a.particles;
   ContactStore& c = *a.pairs;
   const ContactParameters& k = *a.params;
-  const double dt = a.dt;
-  const double kn = k.kn, kun = k.kun, ks = k.ks, beta = k.rolling_beta;
-  const double friction_p = k.friction;
-  [[maybe_unused]] const double friction_b = k.bond_friction;
-  const std::int64_t n = static_cast<std::int64_t>(c.size());
-  const bool have_constants = c.constants.size() == c.size();
-  const ContactStore::Constants* const pc = c.constants.data();
-  const double *const px = p.x.data(), *const py = p.y.data(), *const pr = p.r.data();
-  const double *const pvx = p.vx.data(), *const pvy = p.vy.data(), *const pw = p.omega.data();
-  const std::int32_t *const ci = c.i.data(), *const cj = c.j.data();
-  double *const h_fs = c.history.shear_force.data(), *const h_m = c.history.rolling_moment.data();
-  double* const h_dmax = c.history.delta_max.data();
-  [[maybe_unused]] const std::uint8_t* const h_broken = c.history.bond_broken.data();
-  double *const o_fx = c.force_x.data(), *const o_fy = c.force_y.data();
-  double *const o_ti = c.torque_i.data(), *const o_tj = c.torque_j.data();
-  double *const o_fn = c.normal_force.data(), *const o_fs = c.shear_force_total.data();
-  double* const o_m = c.moment_total.data();
-#pragma omp for schedule(static)
-  for (std::int64_t q = 0; q < n; ++q) {
+  return {p,
+          c,
+          k,
+          a.dt,
+          k.kn,
+          k.kun,
+          k.ks,
+          k.rolling_beta,
+          k.friction,
+          k.bond_friction,
+          c.constants.size() == c.size(),
+          c.constants,
+          p.x.data(),
+          p.y.data(),
+          p.r.data(),
+          p.vx.data(),
+          p.vy.data(),
+          p.omega.data(),
+          c.i.data(),
+          c.j.data(),
+          c.history.shear_force.data(),
+          c.history.rolling_moment.data(),
+          c.history.delta_max.data(),
+          c.history.bond_broken.data(),
+          c.load.data(),
+          c.normal_force.data(),
+          c.shear_force_total.data(),
+          c.moment_total.data()};
+}
+
+// Physics.md §1.2 kinematics, §2 unbonded law, §3 dashpots, for pair q. Writes its forces; the
+// gather pass sums them per particle.
+// Bonds: pairs whose bond has broken slide with mu^b instead of mu^p (§1.6).
+// Energy: also writes the per-step work terms of the pair into `pairs->work` (sized by the
+// caller); the instantiation without it carries no trace of the bookkeeping.
+// The per-pair constants come from pairs->constants when it is filled and made for these radii
+// (no sqrt or division for them per step), else they are evaluated here.
+template <bool Rolling, bool Damping, bool Bonds, bool Energy>
+inline void pair_force(const PairKernelView& v, std::int64_t q) {
+  const double dt = v.dt, kn = v.kn, kun = v.kun, ks = v.ks, beta = v.beta;
+  const double *const px = v.px, *const py = v.py, *const pr = v.pr;
+  const double *const pvx = v.pvx, *const pvy = v.pvy, *const pw = v.pw;
+  double *const h_fs = v.h_fs, *const h_m = v.h_m, *const h_dmax = v.h_dmax;
+  const ContactStore::ConstantColumns& pc = v.pc;
+  const bool have_constants = v.have_constants;
+  ContactStore& c = v.c;
+  const std::int32_t i = v.ci[q], j = v.cj[q];
+  const double dx = px[j] - px[i], dy = py[j] - py[i];
+  const double ri = pr[i], rj = pr[j];
+  const double rsum = ri + rj;
+  const double d2 = dx * dx + dy * dy;
+  if (d2 >= rsum * rsum) {
+    if constexpr (Energy) {
+      // An opening contact drops its spring history: the stored energy is released (as if the
+      // Coulomb and rolling limits had gone to zero with F_n).
+      double released = 0.0;
+      const double fs_old = h_fs[q];
+      released += 0.5 * fs_old * fs_old / ks;
+      if constexpr (Rolling) {
+        const double m_old = h_m[q];
+        if (m_old != 0.0)
+          released += 0.5 * m_old * m_old /
+                      (have_constants && pc.ri[q] == ri && pc.rj[q] == rj
+                           ? pc.km[q]
+                           : rolling_stiffness(kn, beta, common_radius(ri, rj)));
+      }
+      c.work.slip[q] = released;
+      c.work.fn_damp[q] = c.work.fs_damp[q] = c.work.m_damp[q] = c.work.hysteresis[q] = 0.0;
+      // Touching at the previous step (delta_max is reset once apart): the opening step's
+      // work at the kink, with the overlap increment from the half-step velocities.
+      double kink = 0.0;
+      if (h_dmax[q] > 0.0) {
+        const double d = std::sqrt(d2);
+        const double approach = ((pvx[i] - pvx[j]) * dx + (pvy[i] - pvy[j]) * dy) / d;
+        kink = normal_kink_work(rsum - d, approach * dt, h_dmax[q], kn, kun);
+      }
+      c.work.kink[q] = kink;
+    }
+    h_fs[q] = 0.0;
+    h_m[q] = 0.0;
+    h_dmax[q] = 0.0;
+    v.o_load[q] = PairLoad{};
+    v.o_fn[q] = v.o_fs[q] = v.o_m[q] = 0.0;
+    return;
+  }
+  const ContactStore::Constants cq = have_constants && pc.ri[q] == ri && pc.rj[q] == rj
+                                         ? pc.get(q)
+                                         : pair_constants(v.p, i, j, v.k);
+  const double d = std::sqrt(d2);
+  const double nx = dx / d, ny = dy / d;
+  const double tx = -ny, ty = nx;
+  const double overlap = rsum - d;
+  const double wi = pw[i], wj = pw[j];
+  const double dvx = pvx[i] - pvx[j], dvy = pvy[i] - pvy[j];
+  const double approach_rate = dvx * nx + dvy * ny;
+  const double slip_rate = dvx * tx + dvy * ty + wi * ri + wj * rj;
+
+  [[maybe_unused]] const double dmax_old = h_dmax[q];
+  double dmax = h_dmax[q];
+  double fn = hysteretic_normal_force(overlap, dmax, kn, kun);
+  h_dmax[q] = dmax;
+  [[maybe_unused]] const double fn_spring = fn;
+  double friction = v.friction_p;
+  if constexpr (Bonds) friction = v.h_broken[q] ? v.friction_b : v.friction_p;
+  [[maybe_unused]] const double fs_old = h_fs[q];
+  [[maybe_unused]] const double fs_trial = fs_old - ks * slip_rate * dt;
+  double fs = h_fs[q];
+  const bool sliding = tangential_force(fs, slip_rate * dt, ks, friction, fn);
+  h_fs[q] = fs;
+  [[maybe_unused]] const double fs_spring = fs;
+  double moment = 0.0;
+  [[maybe_unused]] double rolling_released = 0.0;
+  if constexpr (Rolling) {
+    const double km = cq.km;
+    [[maybe_unused]] const double m_old = h_m[q];
+    [[maybe_unused]] const double m_trial = m_old - km * (wi - wj) * dt;
+    double m = h_m[q];
+    rolling_moment(m, (wi - wj) * dt, km, rolling_limit(fn, beta, cq.rbar));
+    h_m[q] = m;
+    moment = m;
+    if constexpr (Energy) rolling_released = slip_work(m_old, m_trial, moment, km);
+  }
+  [[maybe_unused]] const double moment_spring = moment;
+  if constexpr (Damping) {
+    fn = std::max(0.0, fn + cq.cn * approach_rate); // no attraction (physics.md §3)
+    if (!sliding) fs -= cq.cs * slip_rate;
+    if constexpr (Rolling) moment -= cq.cm * (wi - wj);
+  }
+  if constexpr (Energy) {
+    c.work.fn_damp[q] = fn - fn_spring;
+    c.work.fs_damp[q] = fs - fs_spring;
+    c.work.m_damp[q] = moment - moment_spring;
+    c.work.slip[q] = slip_work(fs_old, fs_trial, fs_spring, ks) + rolling_released;
+    c.work.hysteresis[q] = hysteresis_loss(dmax_old, overlap, kn, kun);
+    c.work.kink[q] = normal_kink_work(overlap, approach_rate * dt, dmax_old, kn, kun);
+  }
+  v.o_load[q] =
+      PairLoad{-fn * nx + fs * tx, -fn * ny + fs * ty, {ri * fs + moment, rj * fs - moment}};
+  v.o_fn[q] = fn;
+  v.o_fs[q] = fs;
+  v.o_m[q] = moment;
+}
+
+// The same law over pairs [begin, end) as one vectorisable loop (no branch: both sides of each
+// condition are computed and one selected), for pairs whose constants were made for their
+// radii; it flags the others in pairs->needs_scalar_pass, leaving their history untouched, for
+// pair_force, and returns whether there were any. Each expression is pair_force's, written so
+// that it contracts into the same FMAs, so that results are bitwise the same
+// (docs/performance.md, round 3). Requires pairs->constants filled.
+template <bool Rolling, bool Damping, bool Bonds>
+bool pair_forces_vector_pass(const PairKernelView& v, std::int64_t begin, std::int64_t end) {
+  const double dt = v.dt, kn = v.kn, kun = v.kun, ks = v.ks, beta = v.beta;
+  const double friction_p = v.friction_p;
+  [[maybe_unused]] const double friction_b = v.friction_b;
+  const double *const c_ri = v.pc.ri.data(), *const c_rj = v.pc.rj.data();
+  [[maybe_unused]] const double *const c_rbar = v.pc.rbar.data(), *const c_km = v.pc.km.data();
+  [[maybe_unused]] const double *const c_cn = v.pc.cn.data(), *const c_cs = v.pc.cs.data(),
+                                       *const c_cm = v.pc.cm.data();
+  const double *const px = v.px, *const py = v.py, *const pr = v.pr;
+  const double *const pvx = v.pvx, *const pvy = v.pvy, *const pw = v.pw;
+  const std::int32_t *const ci = v.ci, *const cj = v.cj;
+  double *const h_fs = v.h_fs, *const h_m = v.h_m, *const h_dmax = v.h_dmax;
+  [[maybe_unused]] const std::int32_t* const h_broken = v.h_broken;
+  PairLoad* const o_load = v.o_load;
+  double *const o_fn = v.o_fn, *const o_fs = v.o_fs, *const o_m = v.o_m;
+  std::int32_t* const scalar = v.c.needs_scalar_pass.data();
+  std::int32_t any_scalar = 0;
+#pragma omp simd safelen(8) reduction(| : any_scalar)
+  for (std::int64_t q = begin; q < end; ++q) {
     const std::int32_t i = ci[q], j = cj[q];
     const double dx = px[j] - px[i], dy = py[j] - py[i];
     const double ri = pr[i], rj = pr[j];
     const double rsum = ri + rj;
     const double d2 = dx * dx + dy * dy;
-    if (d2 >= rsum * rsum) {
-      if constexpr (Energy) {
-        // An opening contact drops its spring history: the stored energy is released (as if the
-        // Coulomb and rolling limits had gone to zero with F_n).
-        double released = 0.0;
-        const double fs_old = h_fs[q];
-        released += 0.5 * fs_old * fs_old / ks;
-        if constexpr (Rolling) {
-          const double m_old = h_m[q];
-          if (m_old != 0.0)
-            released += 0.5 * m_old * m_old /
-                        (have_constants && pc[q].ri == ri && pc[q].rj == rj
-                             ? pc[q].km
-                             : rolling_stiffness(kn, beta, common_radius(ri, rj)));
-        }
-        c.work.slip[q] = released;
-        c.work.fn_damp[q] = c.work.fs_damp[q] = c.work.m_damp[q] = c.work.hysteresis[q] = 0.0;
-        // Touching at the previous step (delta_max is reset once apart): the opening step's
-        // work at the kink, with the overlap increment from the half-step velocities.
-        double kink = 0.0;
-        if (h_dmax[q] > 0.0) {
-          const double d = std::sqrt(d2);
-          const double approach = ((pvx[i] - pvx[j]) * dx + (pvy[i] - pvy[j]) * dy) / d;
-          kink = normal_kink_work(rsum - d, approach * dt, h_dmax[q], kn, kun);
-        }
-        c.work.kink[q] = kink;
-      }
-      h_fs[q] = 0.0;
-      h_m[q] = 0.0;
-      h_dmax[q] = 0.0;
-      o_fx[q] = o_fy[q] = o_ti[q] = o_tj[q] = 0.0;
-      o_fn[q] = o_fs[q] = o_m[q] = 0.0;
-      continue;
-    }
-    const ContactStore::Constants cq =
-        have_constants && pc[q].ri == ri && pc[q].rj == rj ? pc[q] : pair_constants(p, i, j, k);
+    const bool apart = d2 >= rsum * rsum;
+    const bool fresh = (c_ri[q] == ri) & (c_rj[q] == rj);
     const double d = std::sqrt(d2);
     const double nx = dx / d, ny = dy / d;
     const double tx = -ny, ty = nx;
@@ -130,55 +259,105 @@ void pair_forces(const PairForceArgs& a) {
     const double approach_rate = dvx * nx + dvy * ny;
     const double slip_rate = dvx * tx + dvy * ty + wi * ri + wj * rj;
 
-    [[maybe_unused]] const double dmax_old = h_dmax[q];
-    double dmax = h_dmax[q];
+    const double dmax_old = h_dmax[q];
+    double dmax = dmax_old;
     double fn = hysteretic_normal_force(overlap, dmax, kn, kun);
-    h_dmax[q] = dmax;
-    [[maybe_unused]] const double fn_spring = fn;
     double friction = friction_p;
     if constexpr (Bonds) friction = h_broken[q] ? friction_b : friction_p;
-    [[maybe_unused]] const double fs_old = h_fs[q];
-    [[maybe_unused]] const double fs_trial = fs_old - ks * slip_rate * dt;
-    double fs = h_fs[q];
+    const double fs_old = h_fs[q];
+    double fs = fs_old;
     const bool sliding = tangential_force(fs, slip_rate * dt, ks, friction, fn);
-    h_fs[q] = fs;
-    [[maybe_unused]] const double fs_spring = fs;
+    const double fs_spring = fs;
+    const double m_old = h_m[q];
     double moment = 0.0;
-    [[maybe_unused]] double rolling_released = 0.0;
     if constexpr (Rolling) {
-      const double km = cq.km;
-      [[maybe_unused]] const double m_old = h_m[q];
-      [[maybe_unused]] const double m_trial = m_old - km * (wi - wj) * dt;
-      double m = h_m[q];
-      rolling_moment(m, (wi - wj) * dt, km, rolling_limit(fn, beta, cq.rbar));
-      h_m[q] = m;
+      double m = m_old;
+      rolling_moment(m, (wi - wj) * dt, c_km[q], rolling_limit(fn, beta, c_rbar[q]));
       moment = m;
-      if constexpr (Energy) rolling_released = slip_work(m_old, m_trial, moment, km);
     }
-    [[maybe_unused]] const double moment_spring = moment;
+    const double moment_spring = moment;
     if constexpr (Damping) {
-      fn = std::max(0.0, fn + cq.cn * approach_rate); // no attraction (physics.md §3)
-      if (!sliding) fs -= cq.cs * slip_rate;
-      if constexpr (Rolling) moment -= cq.cm * (wi - wj);
+      fn = std::max(0.0, fn + c_cn[q] * approach_rate);
+      const double fs_damped = fs - c_cs[q] * slip_rate;
+      fs = sliding ? fs : fs_damped;
+      if constexpr (Rolling) moment -= c_cm[q] * (wi - wj);
     }
-    if constexpr (Energy) {
-      c.work.fn_damp[q] = fn - fn_spring;
-      c.work.fs_damp[q] = fs - fs_spring;
-      c.work.m_damp[q] = moment - moment_spring;
-      c.work.slip[q] = slip_work(fs_old, fs_trial, fs_spring, ks) + rolling_released;
-      c.work.hysteresis[q] = hysteresis_loss(dmax_old, overlap, kn, kun);
-      c.work.kink[q] = normal_kink_work(overlap, approach_rate * dt, dmax_old, kn, kun);
+    const bool keep = !apart & !fresh; // for pair_force: history as it was
+    h_dmax[q] = apart ? 0.0 : keep ? dmax_old : dmax;
+    h_fs[q] = apart ? 0.0 : keep ? fs_old : fs_spring;
+    if constexpr (Rolling)
+      h_m[q] = apart ? 0.0 : keep ? m_old : moment_spring;
+    else
+      h_m[q] = apart ? 0.0 : m_old;
+    const double fx = -fn * nx + fs * tx, fy = -fn * ny + fs * ty;
+    const double ti = ri * fs + moment, tj = rj * fs - moment;
+    // Zeroed by a bit mask, not a select: GCC 12 turns a select per field into masked stores,
+    // which it cannot interleave into the record (+0.0 either way).
+    const std::uint64_t touching_bits = -static_cast<std::uint64_t>(!apart);
+    const auto if_touching = [touching_bits](double value) {
+      return std::bit_cast<double>(std::bit_cast<std::uint64_t>(value) & touching_bits);
+    };
+    o_load[q].fx = if_touching(fx);
+    o_load[q].fy = if_touching(fy);
+    o_load[q].torque[0] = if_touching(ti);
+    o_load[q].torque[1] = if_touching(tj);
+    o_fn[q] = apart ? 0.0 : fn;
+    o_fs[q] = apart ? 0.0 : fs;
+    o_m[q] = apart ? 0.0 : moment;
+    scalar[q] = keep;
+    any_scalar |= keep;
+  }
+  return any_scalar != 0;
+}
+
+// The scalar law over all pairs. Orphaned omp for.
+template <bool Rolling, bool Damping, bool Bonds, bool Energy>
+void pair_forces_scalar_pass(const PairKernelView& v) {
+  const std::int64_t n = static_cast<std::int64_t>(v.c.size());
+#pragma omp for schedule(static)
+  for (std::int64_t q = 0; q < n; ++q) pair_force<Rolling, Damping, Bonds, Energy>(v, q);
+}
+
+// All pairs. Called inside a parallel region (orphaned: an omp for, or a barrier at the end).
+// Without energy bookkeeping and with the per-pair constants filled, each thread runs the
+// vectorised pass over its share of the pairs, then the scalar law over those of them whose
+// constants do not fit (rare: radii changed since the rebuild), so one barrier suffices; else
+// one scalar pass. `if constexpr`: the energy instantiations, compiled where they are used, must
+// not instantiate the vectorised pass there too (a second, not vectorised, definition of the
+// same template, of which the linker would keep either).
+template <bool Rolling, bool Damping, bool Bonds, bool Energy = false>
+void pair_forces(const PairForceArgs& a) {
+  const PairKernelView v = pair_kernel_view(a);
+  if constexpr (Energy) {
+    pair_forces_scalar_pass<Rolling, Damping, Bonds, Energy>(v);
+  } else {
+    const std::int64_t n = static_cast<std::int64_t>(v.c.size());
+    if (!v.have_constants || v.c.needs_scalar_pass.size() != v.c.size()) {
+      pair_forces_scalar_pass<Rolling, Damping, Bonds, Energy>(v);
+      return;
     }
-    o_fx[q] = -fn * nx + fs * tx;
-    o_fy[q] = -fn * ny + fs * ty;
-    o_ti[q] = ri * fs + moment;
-    o_tj[q] = rj * fs - moment;
-    o_fn[q] = fn;
-    o_fs[q] = fs;
-    o_m[q] = moment;
+    const std::int64_t threads = omp_get_num_threads(), thread = omp_get_thread_num();
+    const std::int64_t begin = n * thread / threads, end = n * (thread + 1) / threads;
+    if (pair_forces_vector_pass<Rolling, Damping, Bonds>(v, begin, end)) {
+      const std::int32_t* const scalar = v.c.needs_scalar_pass.data();
+      for (std::int64_t q = begin; q < end; ++q)
+        if (scalar[q]) pair_force<Rolling, Damping, Bonds, false>(v, q);
+    }
+#pragma omp barrier
   }
 }
 
+// Without energy bookkeeping, instantiated in pair_kernels.cpp only (compiled to vectorise the
+// pass, like bond_kernels.cpp), so that every caller, the unit tests included, runs that code.
+// The energy instantiations are scalar and compiled where used, with the project's options.
+extern template void pair_forces<false, false, false, false>(const PairForceArgs&);
+extern template void pair_forces<false, false, true, false>(const PairForceArgs&);
+extern template void pair_forces<false, true, false, false>(const PairForceArgs&);
+extern template void pair_forces<false, true, true, false>(const PairForceArgs&);
+extern template void pair_forces<true, false, false, false>(const PairForceArgs&);
+extern template void pair_forces<true, false, true, false>(const PairForceArgs&);
+extern template void pair_forces<true, true, false, false>(const PairForceArgs&);
+extern template void pair_forces<true, true, true, false>(const PairForceArgs&);
 // Disk–wall contacts (physics.md §2.4): linear normal spring, optional friction, no rolling.
 // Serial: few disks touch walls, and the wall force sums stay in a fixed order.
 template <bool Damping, bool Energy = false>
@@ -243,34 +422,34 @@ void wall_forces(ParticleSet& p, Walls& walls, WallContacts* contacts, const Con
   }
 }
 
-// Sums the per-pair (and per-bond) forces into each particle in a fixed order (deterministic for
+// Sums the per-pair (and per-bond) loads into each particle in a fixed order (deterministic for
 // any thread count). Branch-free on the side of each entry (it is random: a branch on it
-// mispredicts about every other time): x - f and x + (-f) are the same in IEEE arithmetic.
+// mispredicts about every other time, and GCC 12 turns `side ? -f : f` into one): the force is
+// added times a sign, exact (x + (-1) f, fused or not, is x - f in IEEE arithmetic), and the
+// torque of the side read by index.
 template <bool Bonds>
 void gather_forces(ParticleSet& p, const ContactStore& c, const BondStore* bonds) {
   const std::int64_t n = static_cast<std::int64_t>(p.size());
   const auto sum = [](const std::int32_t* offset, const std::int32_t* entries, std::int64_t i,
-                      const double* fxs, const double* fys, const double* tis, const double* tjs,
-                      double& fx, double& fy, double& t) {
+                      const PairLoad* loads, double& fx, double& fy, double& t) {
     for (std::int32_t e = offset[i]; e < offset[i + 1]; ++e) {
       const std::int32_t code = entries[e];
-      const std::int32_t q = code >> 1;
-      const bool side_j = code & 1;
-      const double gx = fxs[q], gy = fys[q], ti = tis[q], tj = tjs[q];
-      fx += side_j ? -gx : gx;
-      fy += side_j ? -gy : gy;
-      t += side_j ? tj : ti;
+      const PairLoad& load = loads[code >> 1];
+      const int side = code & 1;
+      const double sign = 1.0 - 2.0 * static_cast<double>(side); // +1 on i's side, -1 on j's
+      fx += sign * load.fx;
+      fy += sign * load.fy;
+      t += load.torque[side];
     }
   };
 #pragma omp for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     double fx = 0.0, fy = 0.0, t = 0.0;
-    sum(c.pairs_of_particle_offset.data(), c.pairs_of_particle.data(), i, c.force_x.data(),
-        c.force_y.data(), c.torque_i.data(), c.torque_j.data(), fx, fy, t);
+    sum(c.pairs_of_particle_offset.data(), c.pairs_of_particle.data(), i, c.load.data(), fx, fy, t);
     if constexpr (Bonds) {
       const BondStore& b = *bonds;
-      sum(b.bonds_of_particle_offset.data(), b.bonds_of_particle.data(), i, b.force_x.data(),
-          b.force_y.data(), b.torque_i.data(), b.torque_j.data(), fx, fy, t);
+      sum(b.bonds_of_particle_offset.data(), b.bonds_of_particle.data(), i, b.load.data(), fx, fy,
+          t);
     }
     p.fx[i] = fx;
     p.fy[i] = fy;

@@ -14,18 +14,18 @@ StressTensor contact_stress(const Simulation& sim) {
     if (c.normal_force[q] == 0.0 && c.shear_force_total[q] == 0.0) continue;
     const double lx = p.x[c.j[q]] - p.x[c.i[q]], ly = p.y[c.j[q]] - p.y[c.i[q]];
     // -f_i (x) l with f_i the force on i.
-    sxx -= c.force_x[q] * lx;
-    syy -= c.force_y[q] * ly;
-    sxy -= c.force_x[q] * ly;
-    syx -= c.force_y[q] * lx;
+    sxx -= c.load[q].fx * lx;
+    syy -= c.load[q].fy * ly;
+    sxy -= c.load[q].fx * ly;
+    syx -= c.load[q].fy * lx;
   }
   const auto& b = sim.bonds; // bond forces count (physics.md §8)
   for (std::size_t q = 0; q < b.size(); ++q) {
     const double lx = p.x[b.j[q]] - p.x[b.i[q]], ly = p.y[b.j[q]] - p.y[b.i[q]];
-    sxx -= b.force_x[q] * lx;
-    syy -= b.force_y[q] * ly;
-    sxy -= b.force_x[q] * ly;
-    syx -= b.force_y[q] * lx;
+    sxx -= b.load[q].fx * lx;
+    syy -= b.load[q].fy * ly;
+    sxy -= b.load[q].fx * ly;
+    syx -= b.load[q].fy * lx;
   }
   for (int w = 0; w < kWallCount; ++w) {
     const auto& wc = sim.wall_contacts[w];

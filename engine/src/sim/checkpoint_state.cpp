@@ -33,9 +33,8 @@ void state(Archive& a, contact::ContactStore& c) {
   a(c.history.rolling_moment);
   a(c.history.delta_max);
   a(c.history.bond_broken);
-  for (auto* v : {&c.force_x, &c.force_y, &c.torque_i, &c.torque_j, &c.normal_force,
-                  &c.shear_force_total, &c.moment_total})
-    a(*v);
+  a(c.load);
+  for (auto* v : {&c.normal_force, &c.shear_force_total, &c.moment_total}) a(*v);
   state(a, c.work);
   a(c.pairs_of_particle_offset);
   a(c.pairs_of_particle);
@@ -52,29 +51,12 @@ void state(Archive& a, contact::WallContacts& w) {
 void state(Archive& a, contact::BondStore& b) {
   a(b.i);
   a(b.j);
-  for (auto* v : {&b.kn,
-                  &b.ks,
-                  &b.kr,
-                  &b.width,
-                  &b.mean_thickness,
-                  &b.min_thickness,
-                  &b.area,
-                  &b.shear_factor,
-                  &b.rolling_factor,
-                  &b.normal_displacement,
-                  &b.shear_force,
-                  &b.moment,
-                  &b.force_x,
-                  &b.force_y,
-                  &b.torque_i,
-                  &b.torque_j,
-                  &b.normal_force,
-                  &b.normal_strain_rate,
-                  &b.shear_strain_rate,
-                  &b.fn_damp,
-                  &b.fs_damp,
-                  &b.m_damp})
+  for (auto* v : {&b.kn, &b.ks, &b.kr, &b.width, &b.mean_thickness, &b.min_thickness, &b.area,
+                  &b.shear_factor, &b.rolling_factor, &b.normal_displacement, &b.shear_force,
+                  &b.moment, &b.normal_force, &b.normal_strain_rate, &b.shear_strain_rate,
+                  &b.fn_damp, &b.fs_damp, &b.m_damp})
     a(*v);
+  a(b.load);
   a(b.broke);
   a(b.bonds_of_particle_offset);
   a(b.bonds_of_particle);

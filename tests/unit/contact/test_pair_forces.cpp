@@ -1,6 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <random>
 
 #include "contact/pair_forces.hpp"
 #include "sim/simulation.hpp"
@@ -39,7 +43,7 @@ TEST(PairForces, SlidingShearForceEqualsMuTimesNormalForce) {
   EXPECT_NEAR(fn, 6e8 * 1e-5, 1e-9 * fn);
   EXPECT_EQ(std::abs(t.c.shear_force_total[0]), 0.5 * fn); // the slider sets mu*F_n exactly
   // Force on disk 0 opposes its motion (+y): the y component is -mu F_n.
-  EXPECT_DOUBLE_EQ(t.c.force_y[0], -0.5 * fn);
+  EXPECT_DOUBLE_EQ(t.c.load[0].fy, -0.5 * fn);
 }
 
 TEST(PairForces, RollingMomentSaturatesAtLimit) {
@@ -84,6 +88,118 @@ TEST(PairForces, ShearForceIsContinuousAcrossNeighbourRebuild) {
   const auto rebuilt = shear_history(true);
   ASSERT_NE(plain[150], 0.0); // the contact carries shear at the rebuild
   for (std::size_t s = 0; s < plain.size(); ++s) EXPECT_EQ(plain[s], rebuilt[s]) << s;
+}
+
+// A jittered lattice of 120 disks of random radii: about half of the 400-odd neighbour pairs
+// overlap, the others are apart; random velocities and spins; every third pair's bond broken.
+struct JitteredPacking {
+  ParticleSet p;
+  contact::ContactStore c;
+  contact::ContactParameters k;
+  explicit JitteredPacking(bool constants) {
+    std::mt19937_64 rng(20261215);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const int nx = 12, ny = 10;
+    const double spacing = 2e-3;
+    p.resize(nx * ny);
+    for (int a = 0; a < nx * ny; ++a) {
+      p.r[a] = 1e-3 * (1.0 + 0.08 * u(rng));
+      p.x[a] = spacing * (a % nx) + 1e-4 * u(rng);
+      p.y[a] = spacing * (a / nx) + 1e-4 * u(rng);
+      p.vx[a] = 0.05 * u(rng);
+      p.vy[a] = 0.05 * u(rng);
+      p.omega[a] = 500.0 * u(rng); // surface speed up to 0.5 m/s: many contacts slide
+      p.set_mass_properties(a, 2650.0, 1.0);
+    }
+    std::vector<std::int32_t> is, js;
+    for (int a = 0; a < nx * ny; ++a)
+      for (int b = a + 1; b < nx * ny; ++b)
+        if (std::hypot(p.x[b] - p.x[a], p.y[b] - p.y[a]) < 3e-3) {
+          is.push_back(a);
+          js.push_back(b);
+        }
+    c.rebuild(is, js, p.size());
+    for (std::size_t q = 0; q < c.size(); q += 3) c.history.bond_broken[q] = 1;
+    k.kn = 6e8;
+    k.kun = 6e8 / 0.95;
+    k.ks = 4e8;
+    k.friction = 0.5;
+    k.bond_friction = 0.3;
+    k.rolling_beta = 0.5;
+    k.damping_ratio = 0.2;
+    if (constants) contact::prepare_pair_constants(p, c, k);
+  }
+  // Moves the disks a step (the kernel reads positions and velocities only) between kernel calls.
+  template <bool R, bool D, bool B> void steps(int n, double dt) {
+    for (int s = 0; s < n; ++s) {
+      contact::pair_forces<R, D, B>({&p, &c, &k, dt});
+      for (std::size_t a = 0; a < p.size(); ++a) {
+        p.x[a] += p.vx[a] * dt;
+        p.y[a] += p.vy[a] * dt;
+      }
+    }
+  }
+};
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t q = 0; q < a.size(); ++q)
+    if (std::bit_cast<std::uint64_t>(a[q]) != std::bit_cast<std::uint64_t>(b[q])) return false;
+  return true;
+}
+
+// The vectorised pass (constants filled) against the scalar one (constants absent: evaluated
+// per pair), bitwise on every force and history array; `stale` disks get a new radius after the
+// constants were made, so that their pairs go through the scalar fallback of the vectorised path.
+template <bool R, bool D, bool B> void expect_vector_pass_equals_scalar(bool stale) {
+  JitteredPacking vec(true), scalar(false);
+  if (stale)
+    for (std::size_t a = 0; a < vec.p.size(); a += 7) {
+      vec.p.r[a] *= 1.01;
+      scalar.p.r[a] *= 1.01;
+    }
+  // 200 steps of 1e-6 s: disks move up to 1e-5 m (a tenth of the overlaps), so contacts load,
+  // unload and slide, and some open.
+  vec.steps<R, D, B>(200, 1e-6);
+  scalar.steps<R, D, B>(200, 1e-6);
+  const auto& a = vec.c;
+  const auto& b = scalar.c;
+  std::int64_t touching = 0, sliding = 0; // sliding: |F_s| = mu F_n exactly
+  for (std::size_t q = 0; q < a.size(); ++q) {
+    touching += a.normal_force[q] > 0.0;
+    sliding +=
+        a.normal_force[q] > 0.0 && std::abs(a.history.shear_force[q]) ==
+                                       (a.history.bond_broken[q] ? 0.3 : 0.5) * (a.normal_force[q]);
+  }
+  EXPECT_GT(touching, 50); // the law is exercised, not skipped
+  EXPECT_LT(touching, static_cast<std::int64_t>(a.size()) - 50); // and pairs are apart too
+  ASSERT_EQ(a.load.size(), b.load.size());
+  EXPECT_EQ(std::memcmp(a.load.data(), b.load.data(), a.load.size() * sizeof(contact::PairLoad)),
+            0);
+  for (auto m : {&contact::ContactStore::normal_force, &contact::ContactStore::shear_force_total,
+                 &contact::ContactStore::moment_total})
+    EXPECT_TRUE(same_bits(a.*m, b.*m));
+  EXPECT_TRUE(same_bits(a.history.shear_force, b.history.shear_force));
+  EXPECT_TRUE(same_bits(a.history.rolling_moment, b.history.rolling_moment));
+  EXPECT_TRUE(same_bits(a.history.delta_max, b.history.delta_max));
+  // The Coulomb limit acts (seen only without dashpots: they add to the total normal force).
+  if constexpr (!D) {
+    EXPECT_GT(sliding, 20);
+  }
+}
+
+TEST(PairForces, VectorisedPassIsBitwiseTheScalarLaw) {
+  for (bool stale : {false, true}) {
+    SCOPED_TRACE(stale ? "radii changed after the constants" : "constants fit");
+    expect_vector_pass_equals_scalar<false, false, false>(stale);
+    expect_vector_pass_equals_scalar<false, false, true>(stale);
+    expect_vector_pass_equals_scalar<false, true, false>(stale);
+    expect_vector_pass_equals_scalar<false, true, true>(stale);
+    expect_vector_pass_equals_scalar<true, false, false>(stale);
+    expect_vector_pass_equals_scalar<true, false, true>(stale);
+    expect_vector_pass_equals_scalar<true, true, false>(stale);
+    expect_vector_pass_equals_scalar<true, true, true>(stale);
+  }
 }
 
 } // namespace

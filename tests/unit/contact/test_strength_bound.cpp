@@ -135,9 +135,11 @@ void run_both(const MhBondParameters& mh, bool grid, bool expect_shortcuts) {
     ASSERT_TRUE(std::memcmp(with.bonds.broke.data(), without.bonds.broke.data(),
                             with.bonds.size() * sizeof(BondBreak)) == 0)
         << "step " << step;
-    for (auto m : {&BondStore::force_x, &BondStore::force_y, &BondStore::torque_i,
-                   &BondStore::torque_j, &BondStore::normal_force, &BondStore::shear_force,
-                   &BondStore::moment, &BondStore::normal_displacement})
+    ASSERT_TRUE(std::memcmp(with.bonds.load.data(), without.bonds.load.data(),
+                            with.bonds.size() * sizeof(PairLoad)) == 0)
+        << "step " << step;
+    for (auto m : {&BondStore::normal_force, &BondStore::shear_force, &BondStore::moment,
+                   &BondStore::normal_displacement})
       ASSERT_TRUE(same_bits(with.bonds.*m, without.bonds.*m)) << "step " << step;
     // Soundness of the shortcut itself, bond by bond, on the state just checked.
     for (std::size_t q = 0; q < with.bonds.size(); ++q) {

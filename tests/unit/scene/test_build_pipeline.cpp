@@ -103,30 +103,13 @@ TEST(DeclaredEffects, NoBondStateWithoutTheBondsEffect) {
   EXPECT_EQ(b.size(), 0u);
   expect_unallocated(b.i, "i");
   expect_unallocated(b.j, "j");
-  for (const auto* v : {&b.kn,
-                        &b.ks,
-                        &b.kr,
-                        &b.width,
-                        &b.inv_width,
-                        &b.mean_thickness,
-                        &b.min_thickness,
-                        &b.area,
-                        &b.shear_factor,
-                        &b.rolling_factor,
-                        &b.normal_displacement,
-                        &b.shear_force,
-                        &b.moment,
-                        &b.force_x,
-                        &b.force_y,
-                        &b.torque_i,
-                        &b.torque_j,
-                        &b.normal_force,
-                        &b.normal_strain_rate,
-                        &b.shear_strain_rate,
-                        &b.fn_damp,
-                        &b.fs_damp,
-                        &b.m_damp})
+  for (const auto* v :
+       {&b.kn, &b.ks, &b.kr, &b.width, &b.inv_width, &b.mean_thickness, &b.min_thickness, &b.area,
+        &b.shear_factor, &b.rolling_factor, &b.normal_displacement, &b.shear_force, &b.moment,
+        &b.normal_force, &b.normal_strain_rate, &b.shear_strain_rate, &b.fn_damp, &b.fs_damp,
+        &b.m_damp})
     expect_unallocated(*v, "bond state");
+  expect_unallocated(b.load, "load");
   expect_unallocated(b.broke, "broke");
   expect_unallocated(b.needs_exact_check, "needs_exact_check");
   expect_unallocated(b.breaks, "breaks");
