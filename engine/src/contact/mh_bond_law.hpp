@@ -10,6 +10,7 @@
 
 #include "contact/bond_store.hpp"
 #include "contact/contact_parameters.hpp"
+#include "contact/pair_kinematics.hpp"
 #include "contact/unbonded_law.hpp"
 #include "core/particle_set.hpp"
 #include "material/bond_resistance.hpp"
@@ -171,11 +172,11 @@ void bond_forces_pass(const BondForceArgs& a) {
   for (std::int64_t q = 0; q < n; ++q) {
     const std::int32_t i = bi[q], j = bj[q];
     const double dx = x[j] - x[i], dy = y[j] - y[i];
-    const double d = std::sqrt(dx * dx + dy * dy);
-    const double nx = dx / d, ny = dy / d, tx = -ny, ty = nx;
-    const double dvx = vx[i] - vx[j], dvy = vy[i] - vy[j];
-    const double approach_rate = dvx * nx + dvy * ny;
-    const double slip_rate = dvx * tx + dvy * ty + omega[i] * radius[i] + omega[j] * radius[j];
+    const PairKinematics kin =
+        pair_kinematics(dx, dy, dx * dx + dy * dy, vx[i] - vx[j], vy[i] - vy[j], omega[i], omega[j],
+                        radius[i], radius[j]);
+    const double d = kin.d, nx = kin.nx, ny = kin.ny, tx = kin.tx, ty = kin.ty;
+    const double approach_rate = kin.approach_rate, slip_rate = kin.slip_rate;
     const double rotation_rate = omega[i] - omega[j];
 
     const double un = normal_displacement[q] + approach_rate * dt;

@@ -12,6 +12,7 @@
 #include "contact/bond_store.hpp"
 #include "contact/contact_parameters.hpp"
 #include "contact/contact_store.hpp"
+#include "contact/pair_kinematics.hpp"
 #include "contact/unbonded_law.hpp"
 #include "core/particle_set.hpp"
 #include "core/walls.hpp"
@@ -162,14 +163,12 @@ inline void pair_force(const PairKernelView& v, std::int64_t q) {
   const ContactStore::Constants cq = have_constants && pc.ri[q] == ri && pc.rj[q] == rj
                                          ? pc.get(q)
                                          : pair_constants(v.p, i, j, v.k);
-  const double d = std::sqrt(d2);
-  const double nx = dx / d, ny = dy / d;
-  const double tx = -ny, ty = nx;
-  const double overlap = rsum - d;
   const double wi = pw[i], wj = pw[j];
-  const double dvx = pvx[i] - pvx[j], dvy = pvy[i] - pvy[j];
-  const double approach_rate = dvx * nx + dvy * ny;
-  const double slip_rate = dvx * tx + dvy * ty + wi * ri + wj * rj;
+  const PairKinematics kin =
+      pair_kinematics(dx, dy, d2, pvx[i] - pvx[j], pvy[i] - pvy[j], wi, wj, ri, rj);
+  const double nx = kin.nx, ny = kin.ny, tx = kin.tx, ty = kin.ty;
+  const double approach_rate = kin.approach_rate, slip_rate = kin.slip_rate;
+  const double overlap = rsum - kin.d;
 
   [[maybe_unused]] const double dmax_old = h_dmax[q];
   double dmax = h_dmax[q];
@@ -250,14 +249,12 @@ bool pair_forces_vector_pass(const PairKernelView& v, std::int64_t begin, std::i
     const double d2 = dx * dx + dy * dy;
     const bool apart = d2 >= rsum * rsum;
     const bool fresh = (c_ri[q] == ri) & (c_rj[q] == rj);
-    const double d = std::sqrt(d2);
-    const double nx = dx / d, ny = dy / d;
-    const double tx = -ny, ty = nx;
-    const double overlap = rsum - d;
     const double wi = pw[i], wj = pw[j];
-    const double dvx = pvx[i] - pvx[j], dvy = pvy[i] - pvy[j];
-    const double approach_rate = dvx * nx + dvy * ny;
-    const double slip_rate = dvx * tx + dvy * ty + wi * ri + wj * rj;
+    const PairKinematics kin =
+        pair_kinematics(dx, dy, d2, pvx[i] - pvx[j], pvy[i] - pvy[j], wi, wj, ri, rj);
+    const double nx = kin.nx, ny = kin.ny, tx = kin.tx, ty = kin.ty;
+    const double approach_rate = kin.approach_rate, slip_rate = kin.slip_rate;
+    const double overlap = rsum - kin.d;
 
     const double dmax_old = h_dmax[q];
     double dmax = dmax_old;
