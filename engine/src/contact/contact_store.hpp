@@ -55,7 +55,7 @@ public:
     double km;         // rolling stiffness K_m
     double cn, cs, cm; // normal, shear and rolling dashpot coefficients
   };
-  // Stored as columns, one per field: the vectorised force pass loads 4 pairs of each at once.
+  // Stored as columns, one per field: the vectorised force pass loads each for 8 pairs at once.
   struct ConstantColumns {
     std::vector<double> ri, rj, rbar, km, cn, cs, cm;
     std::size_t size() const { return ri.size(); }
