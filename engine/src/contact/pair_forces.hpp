@@ -85,7 +85,7 @@ inline PairKernelView pair_kernel_view(const PairForceArgs& a) {
           k.rolling_beta,
           k.friction,
           k.bond_friction,
-          c.constants.size() == c.size(),
+          c.constants.size() == c.size() && c.needs_scalar_pass.size() == c.size(),
           c.constants,
           p.x.data(),
           p.y.data(),
@@ -221,8 +221,9 @@ inline void pair_force(const PairKernelView& v, std::int64_t q) {
 // radii; it flags the others in pairs->needs_scalar_pass, leaving their history untouched, for
 // pair_force, and returns whether there were any. Each expression is pair_force's, written so
 // that it contracts into the same FMAs, so that results are bitwise the same
-// (docs/performance.md, round 3). Requires pairs->constants filled.
-template <bool Rolling, bool Damping, bool Bonds>
+// (docs/performance.md, rounds 3 and 4). Requires pairs->constants filled (and pairs->work sized
+// when Energy).
+template <bool Rolling, bool Damping, bool Bonds, bool Energy>
 bool pair_forces_vector_pass(const PairKernelView& v, std::int64_t begin, std::int64_t end) {
   const double dt = v.dt, kn = v.kn, kun = v.kun, ks = v.ks, beta = v.beta;
   const double friction_p = v.friction_p;
@@ -239,6 +240,13 @@ bool pair_forces_vector_pass(const PairKernelView& v, std::int64_t begin, std::i
   PairLoad* const o_load = v.o_load;
   double *const o_fn = v.o_fn, *const o_fs = v.o_fs, *const o_m = v.o_m;
   std::int32_t* const scalar = v.c.needs_scalar_pass.data();
+  ContactWork& work = v.c.work; // sized by the caller when Energy
+  [[maybe_unused]] double* const w_fn_damp = work.fn_damp.data();
+  [[maybe_unused]] double* const w_fs_damp = work.fs_damp.data();
+  [[maybe_unused]] double* const w_m_damp = work.m_damp.data();
+  [[maybe_unused]] double* const w_slip = work.slip.data();
+  [[maybe_unused]] double* const w_hysteresis = work.hysteresis.data();
+  [[maybe_unused]] double* const w_kink = work.kink.data();
   std::int32_t any_scalar = 0;
 #pragma omp simd safelen(8) reduction(| : any_scalar)
   for (std::int64_t q = begin; q < end; ++q) {
@@ -259,6 +267,7 @@ bool pair_forces_vector_pass(const PairKernelView& v, std::int64_t begin, std::i
     const double dmax_old = h_dmax[q];
     double dmax = dmax_old;
     double fn = hysteretic_normal_force(overlap, dmax, kn, kun);
+    [[maybe_unused]] const double fn_spring = fn;
     double friction = friction_p;
     if constexpr (Bonds) friction = h_broken[q] ? friction_b : friction_p;
     const double fs_old = h_fs[q];
@@ -301,6 +310,35 @@ bool pair_forces_vector_pass(const PairKernelView& v, std::int64_t begin, std::i
     o_fn[q] = apart ? 0.0 : fn;
     o_fs[q] = apart ? 0.0 : fs;
     o_m[q] = apart ? 0.0 : moment;
+    if constexpr (Energy) {
+      // pair_force's two branches, each term evaluated once on arguments selected per pair (the
+      // same operations, so the same roundings): an opening pair's released spring energy
+      // 0.5 F_s F_s / k_s (+ the rolling one) is slip_work's 0.5 (old + clamped)(trial - clamped)
+      // / k with other factors; its kink work that of the contact's approach from the centres.
+      const double fs_trial = fs_old - ks * slip_rate * dt;
+      const double shear_work = 0.5 * (apart ? fs_old : fs_old + fs_spring) *
+                                (apart ? fs_old : fs_trial - fs_spring) / ks;
+      double rolling_work = 0.0;
+      if constexpr (Rolling) {
+        const double m_trial = m_old - c_km[q] * (wi - wj) * dt;
+        rolling_work = 0.5 * (apart ? m_old : m_old + moment_spring) *
+                       (apart ? m_old : m_trial - moment_spring) / c_km[q];
+      }
+      double released = 0.0;
+      released += shear_work;
+      if constexpr (Rolling) released = m_old != 0.0 ? released + rolling_work : released;
+      const double slip_touching = shear_work + rolling_work;
+      const double approach_apart = ((pvx[i] - pvx[j]) * dx + (pvy[i] - pvy[j]) * dy) / kin.d;
+      const double kink = normal_kink_work(
+          overlap, apart ? approach_apart * dt : approach_rate * dt, dmax_old, kn, kun);
+      const double hysteresis_touching = hysteresis_loss(dmax_old, overlap, kn, kun);
+      w_fn_damp[q] = apart ? 0.0 : fn - fn_spring;
+      w_fs_damp[q] = apart ? 0.0 : fs - fs_spring;
+      w_m_damp[q] = apart ? 0.0 : moment - moment_spring;
+      w_slip[q] = apart ? released : slip_touching;
+      w_hysteresis[q] = apart ? 0.0 : hysteresis_touching;
+      w_kink[q] = apart ? (dmax_old > 0.0 ? kink : 0.0) : kink;
+    }
     scalar[q] = keep;
     any_scalar |= keep;
   }
@@ -316,37 +354,29 @@ void pair_forces_scalar_pass(const PairKernelView& v) {
 }
 
 // All pairs. Called inside a parallel region (orphaned: an omp for, or a barrier at the end).
-// Without energy bookkeeping and with the per-pair constants filled, each thread runs the
-// vectorised pass over its share of the pairs, then the scalar law over those of them whose
-// constants do not fit (rare: radii changed since the rebuild), so one barrier suffices; else
-// one scalar pass. `if constexpr`: the energy instantiations, compiled where they are used, must
-// not instantiate the vectorised pass there too (a second, not vectorised, definition of the
-// same template, of which the linker would keep either).
+// With the per-pair constants filled, each thread runs the vectorised pass over its share of the
+// pairs, then the scalar law over those of them whose constants do not fit (rare: radii changed
+// since the rebuild), so one barrier suffices; else one scalar pass.
 template <bool Rolling, bool Damping, bool Bonds, bool Energy = false>
 void pair_forces(const PairForceArgs& a) {
   const PairKernelView v = pair_kernel_view(a);
-  if constexpr (Energy) {
+  const std::int64_t n = static_cast<std::int64_t>(v.c.size());
+  if (!v.have_constants) {
     pair_forces_scalar_pass<Rolling, Damping, Bonds, Energy>(v);
-  } else {
-    const std::int64_t n = static_cast<std::int64_t>(v.c.size());
-    if (!v.have_constants || v.c.needs_scalar_pass.size() != v.c.size()) {
-      pair_forces_scalar_pass<Rolling, Damping, Bonds, Energy>(v);
-      return;
-    }
-    const std::int64_t threads = omp_get_num_threads(), thread = omp_get_thread_num();
-    const std::int64_t begin = n * thread / threads, end = n * (thread + 1) / threads;
-    if (pair_forces_vector_pass<Rolling, Damping, Bonds>(v, begin, end)) {
-      const std::int32_t* const scalar = v.c.needs_scalar_pass.data();
-      for (std::int64_t q = begin; q < end; ++q)
-        if (scalar[q]) pair_force<Rolling, Damping, Bonds, false>(v, q);
-    }
-#pragma omp barrier
+    return;
   }
+  const std::int64_t threads = omp_get_num_threads(), thread = omp_get_thread_num();
+  const std::int64_t begin = n * thread / threads, end = n * (thread + 1) / threads;
+  if (pair_forces_vector_pass<Rolling, Damping, Bonds, Energy>(v, begin, end)) {
+    const std::int32_t* const scalar = v.c.needs_scalar_pass.data();
+    for (std::int64_t q = begin; q < end; ++q)
+      if (scalar[q]) pair_force<Rolling, Damping, Bonds, Energy>(v, q);
+  }
+#pragma omp barrier
 }
 
-// Without energy bookkeeping, instantiated in pair_kernels.cpp only (compiled to vectorise the
-// pass, like bond_kernels.cpp), so that every caller, the unit tests included, runs that code.
-// The energy instantiations are scalar and compiled where used, with the project's options.
+// Instantiated in pair_kernels.cpp only (compiled to vectorise the pass, like bond_kernels.cpp),
+// so that every caller, the unit tests included, runs that code.
 extern template void pair_forces<false, false, false, false>(const PairForceArgs&);
 extern template void pair_forces<false, false, true, false>(const PairForceArgs&);
 extern template void pair_forces<false, true, false, false>(const PairForceArgs&);
@@ -355,6 +385,14 @@ extern template void pair_forces<true, false, false, false>(const PairForceArgs&
 extern template void pair_forces<true, false, true, false>(const PairForceArgs&);
 extern template void pair_forces<true, true, false, false>(const PairForceArgs&);
 extern template void pair_forces<true, true, true, false>(const PairForceArgs&);
+extern template void pair_forces<false, false, false, true>(const PairForceArgs&);
+extern template void pair_forces<false, false, true, true>(const PairForceArgs&);
+extern template void pair_forces<false, true, false, true>(const PairForceArgs&);
+extern template void pair_forces<false, true, true, true>(const PairForceArgs&);
+extern template void pair_forces<true, false, false, true>(const PairForceArgs&);
+extern template void pair_forces<true, false, true, true>(const PairForceArgs&);
+extern template void pair_forces<true, true, false, true>(const PairForceArgs&);
+extern template void pair_forces<true, true, true, true>(const PairForceArgs&);
 // Disk–wall contacts (physics.md §2.4): linear normal spring, optional friction, no rolling.
 // Serial: few disks touch walls, and the wall force sums stay in a fixed order.
 template <bool Damping, bool Energy = false>

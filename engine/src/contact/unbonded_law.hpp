@@ -12,8 +12,10 @@ inline double hysteretic_normal_force(double overlap, double& delta_max, double 
     delta_max = overlap;
     return kn * overlap;
   }
-  const double delta0 = delta_max * (1.0 - kn / kun);
-  return std::max(0.0, kun * (overlap - delta0));
+  // overlap - delta_0 as one fused multiply-add, written out: left to the compiler, it is fused
+  // or not depending on the other uses of delta_0 in the caller, and the energy bookkeeping's
+  // own evaluations of this law would then round the force differently.
+  return std::max(0.0, kun * std::fma(-delta_max, 1.0 - kn / kun, overlap));
 }
 
 // §2.2 incremental tangential spring with a Coulomb slider. Returns true when sliding.

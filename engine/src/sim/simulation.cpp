@@ -363,6 +363,38 @@ void Simulation::step() {
   }
 }
 
+namespace {
+
+struct DashpotWork {
+  double normal, tangential, rolling; // dissipated [J]
+};
+
+// The work of the dashpot parts of n disk-disk contacts (pairs or bonds) with the current
+// velocities, added in contact order; contacts without dashpot force are skipped.
+void add_dashpot_work(const ParticleSet& p, const std::int32_t* ci, const std::int32_t* cj,
+                      std::size_t n, const double* fn_damp, const double* fs_damp,
+                      const double* m_damp, double dt, DashpotWork& sums) {
+  const double *const x = p.x.data(), *const y = p.y.data(), *const vx = p.vx.data(),
+                      *const vy = p.vy.data(), *const omega = p.omega.data(), *const r = p.r.data();
+  double normal = sums.normal, tangential = sums.tangential, rolling = sums.rolling;
+  for (std::size_t q = 0; q < n; ++q) {
+    if (fn_damp[q] == 0.0 && fs_damp[q] == 0.0 && m_damp[q] == 0.0) continue;
+    const std::int32_t i = ci[q], j = cj[q];
+    const double dx = x[j] - x[i], dy = y[j] - y[i];
+    const double d = std::sqrt(dx * dx + dy * dy);
+    const double nx = dx / d, ny = dy / d, tx = -ny, ty = nx;
+    const double dvx = vx[i] - vx[j], dvy = vy[i] - vy[j];
+    const double approach = dvx * nx + dvy * ny;
+    const double slip = dvx * tx + dvy * ty + omega[i] * r[i] + omega[j] * r[j];
+    normal += fn_damp[q] * approach * dt;
+    tangential -= fs_damp[q] * slip * dt;
+    rolling -= m_damp[q] * (omega[i] - omega[j]) * dt;
+  }
+  sums = {normal, tangential, rolling};
+}
+
+} // namespace
+
 // The work of this step's forces F_k over the step, F_k . v_k dt with the full-step velocity v_k
 // (velocity Verlet applies F_k from v_{k-1/2} to v_{k+1/2}, whose mean is v_k). Serial sums in
 // slot order: the same for every thread count.
@@ -371,34 +403,29 @@ void Simulation::account_energy() {
   const double dt = dt_;
   measure::EnergyLedger& e = energy;
   const contact::ContactWork& cw = pairs.work;
-  for (std::size_t q = 0; q < pairs.size(); ++q) {
-    e.slip += cw.slip[q];
-    e.normal_hysteresis += cw.hysteresis[q];
-    e.contact_kinks += cw.kink[q];
-    if (cw.fn_damp[q] == 0.0 && cw.fs_damp[q] == 0.0 && cw.m_damp[q] == 0.0) continue;
-    const std::int32_t i = pairs.i[q], j = pairs.j[q];
-    const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
-    const double d = std::sqrt(dx * dx + dy * dy);
-    const double nx = dx / d, ny = dy / d, tx = -ny, ty = nx;
-    const double dvx = p.vx[i] - p.vx[j], dvy = p.vy[i] - p.vy[j];
-    const double approach = dvx * nx + dvy * ny;
-    const double slip = dvx * tx + dvy * ty + p.omega[i] * p.r[i] + p.omega[j] * p.r[j];
-    e.dashpot_normal += cw.fn_damp[q] * approach * dt;
-    e.dashpot_tangential -= cw.fs_damp[q] * slip * dt;
-    e.dashpot_rolling -= cw.m_damp[q] * (p.omega[i] - p.omega[j]) * dt;
+  // Accumulated in locals through local pointers: the ledger's fields could alias the arrays, and
+  // the compiler would store and reload each sum per contact. The same additions in the same
+  // order.
+  double slip = e.slip, hysteresis = e.normal_hysteresis, kinks = e.contact_kinks;
+  const double *const slip_work = cw.slip.data(), *const hysteresis_work = cw.hysteresis.data(),
+                      *const kink_work = cw.kink.data();
+  const std::size_t pair_count = pairs.size();
+  for (std::size_t q = 0; q < pair_count; ++q) {
+    slip += slip_work[q];
+    hysteresis += hysteresis_work[q];
+    kinks += kink_work[q];
   }
-  for (std::size_t q = 0; q < bonds.size(); ++q) {
-    if (bonds.fn_damp[q] == 0.0 && bonds.fs_damp[q] == 0.0 && bonds.m_damp[q] == 0.0) continue;
-    const std::int32_t i = bonds.i[q], j = bonds.j[q];
-    const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
-    const double d = std::sqrt(dx * dx + dy * dy);
-    const double nx = dx / d, ny = dy / d, tx = -ny, ty = nx;
-    const double dvx = p.vx[i] - p.vx[j], dvy = p.vy[i] - p.vy[j];
-    e.dashpot_normal += bonds.fn_damp[q] * (dvx * nx + dvy * ny) * dt;
-    e.dashpot_tangential -=
-        bonds.fs_damp[q] * (dvx * tx + dvy * ty + p.omega[i] * p.r[i] + p.omega[j] * p.r[j]) * dt;
-    e.dashpot_rolling -= bonds.m_damp[q] * (p.omega[i] - p.omega[j]) * dt;
-  }
+  e.slip = slip;
+  e.normal_hysteresis = hysteresis;
+  e.contact_kinks = kinks;
+  DashpotWork dashpots{e.dashpot_normal, e.dashpot_tangential, e.dashpot_rolling};
+  add_dashpot_work(p, pairs.i.data(), pairs.j.data(), pair_count, cw.fn_damp.data(),
+                   cw.fs_damp.data(), cw.m_damp.data(), dt, dashpots);
+  add_dashpot_work(p, bonds.i.data(), bonds.j.data(), bonds.size(), bonds.fn_damp.data(),
+                   bonds.fs_damp.data(), bonds.m_damp.data(), dt, dashpots);
+  e.dashpot_normal = dashpots.normal;
+  e.dashpot_tangential = dashpots.tangential;
+  e.dashpot_rolling = dashpots.rolling;
   for (int w = 0; w < kWallCount; ++w) {
     const contact::WallContacts& wc = wall_contacts[w];
     const double sign = kWallInwardSign[w];

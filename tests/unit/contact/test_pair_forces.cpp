@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -130,9 +131,10 @@ struct JitteredPacking {
     if (constants) contact::prepare_pair_constants(p, c, k);
   }
   // Moves the disks a step (the kernel reads positions and velocities only) between kernel calls.
-  template <bool R, bool D, bool B> void steps(int n, double dt) {
+  template <bool R, bool D, bool B, bool E> void steps(int n, double dt) {
+    if constexpr (E) c.work.resize(c.size());
     for (int s = 0; s < n; ++s) {
-      contact::pair_forces<R, D, B>({&p, &c, &k, dt});
+      contact::pair_forces<R, D, B, E>({&p, &c, &k, dt});
       for (std::size_t a = 0; a < p.size(); ++a) {
         p.x[a] += p.vx[a] * dt;
         p.y[a] += p.vy[a] * dt;
@@ -149,9 +151,10 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
 }
 
 // The vectorised pass (constants filled) against the scalar one (constants absent: evaluated
-// per pair), bitwise on every force and history array; `stale` disks get a new radius after the
-// constants were made, so that their pairs go through the scalar fallback of the vectorised path.
-template <bool R, bool D, bool B> void expect_vector_pass_equals_scalar(bool stale) {
+// per pair), bitwise on every force and history array (and, with energy bookkeeping, on every
+// work term of the last step); `stale` disks get a new radius after the constants were made, so
+// that their pairs go through the scalar fallback of the vectorised path.
+template <bool R, bool D, bool B, bool E> void expect_vector_pass_equals_scalar(bool stale) {
   JitteredPacking vec(true), scalar(false);
   if (stale)
     for (std::size_t a = 0; a < vec.p.size(); a += 7) {
@@ -160,8 +163,8 @@ template <bool R, bool D, bool B> void expect_vector_pass_equals_scalar(bool sta
     }
   // 200 steps of 1e-6 s: disks move up to 1e-5 m (a tenth of the overlaps), so contacts load,
   // unload and slide, and some open.
-  vec.steps<R, D, B>(200, 1e-6);
-  scalar.steps<R, D, B>(200, 1e-6);
+  vec.steps<R, D, B, E>(200, 1e-6);
+  scalar.steps<R, D, B, E>(200, 1e-6);
   const auto& a = vec.c;
   const auto& b = scalar.c;
   std::int64_t touching = 0, sliding = 0; // sliding: |F_s| = mu F_n exactly
@@ -186,19 +189,50 @@ template <bool R, bool D, bool B> void expect_vector_pass_equals_scalar(bool sta
   if constexpr (!D) {
     EXPECT_GT(sliding, 20);
   }
+  if constexpr (E) {
+    const contact::ContactWork &wa = a.work, &wb = b.work;
+    for (auto m : {&contact::ContactWork::fn_damp, &contact::ContactWork::fs_damp,
+                   &contact::ContactWork::m_damp, &contact::ContactWork::slip,
+                   &contact::ContactWork::hysteresis, &contact::ContactWork::kink})
+      EXPECT_TRUE(same_bits(wa.*m, wb.*m));
+    // Each term is exercised in the last step, not only zero.
+    const auto nonzero = [](const std::vector<double>& w) {
+      return std::count_if(w.begin(), w.end(), [](double x) { return x != 0.0; });
+    };
+    EXPECT_GT(nonzero(wa.slip), 10);
+    EXPECT_GT(nonzero(wa.hysteresis), 10);
+    if constexpr (D) {
+      EXPECT_GT(nonzero(wa.fn_damp), 50);
+      EXPECT_GT(nonzero(wa.fs_damp), 10);
+    }
+  }
 }
 
 TEST(PairForces, VectorisedPassIsBitwiseTheScalarLaw) {
   for (bool stale : {false, true}) {
     SCOPED_TRACE(stale ? "radii changed after the constants" : "constants fit");
-    expect_vector_pass_equals_scalar<false, false, false>(stale);
-    expect_vector_pass_equals_scalar<false, false, true>(stale);
-    expect_vector_pass_equals_scalar<false, true, false>(stale);
-    expect_vector_pass_equals_scalar<false, true, true>(stale);
-    expect_vector_pass_equals_scalar<true, false, false>(stale);
-    expect_vector_pass_equals_scalar<true, false, true>(stale);
-    expect_vector_pass_equals_scalar<true, true, false>(stale);
-    expect_vector_pass_equals_scalar<true, true, true>(stale);
+    expect_vector_pass_equals_scalar<false, false, false, false>(stale);
+    expect_vector_pass_equals_scalar<false, false, true, false>(stale);
+    expect_vector_pass_equals_scalar<false, true, false, false>(stale);
+    expect_vector_pass_equals_scalar<false, true, true, false>(stale);
+    expect_vector_pass_equals_scalar<true, false, false, false>(stale);
+    expect_vector_pass_equals_scalar<true, false, true, false>(stale);
+    expect_vector_pass_equals_scalar<true, true, false, false>(stale);
+    expect_vector_pass_equals_scalar<true, true, true, false>(stale);
+  }
+}
+
+TEST(PairForces, VectorisedPassWithEnergyBookkeepingIsBitwiseTheScalarLaw) {
+  for (bool stale : {false, true}) {
+    SCOPED_TRACE(stale ? "radii changed after the constants" : "constants fit");
+    expect_vector_pass_equals_scalar<false, false, false, true>(stale);
+    expect_vector_pass_equals_scalar<false, false, true, true>(stale);
+    expect_vector_pass_equals_scalar<false, true, false, true>(stale);
+    expect_vector_pass_equals_scalar<false, true, true, true>(stale);
+    expect_vector_pass_equals_scalar<true, false, false, true>(stale);
+    expect_vector_pass_equals_scalar<true, false, true, true>(stale);
+    expect_vector_pass_equals_scalar<true, true, false, true>(stale);
+    expect_vector_pass_equals_scalar<true, true, true, true>(stale);
   }
 }
 

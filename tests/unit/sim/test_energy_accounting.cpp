@@ -1,13 +1,15 @@
 // The energy ledger must close velocity Verlet's discrete energy identity (docs/robustness.md,
 // "Energy balance"): two disks colliding head-on (the integrator's work at the kinks of the
 // normal law, energy_contact_kinks) and a disk squeezed by a servo-controlled wall (the wall's
-// spring work over its move, the trapezoid of the two end forces).
+// spring work over its move, the trapezoid of the two end forces). And recording it must not
+// change the run: the energy kernels compute the same forces as the plain ones.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 
+#include "core/particle_generator.hpp"
 #include "sim/simulation.hpp"
 #include "support/test_scene.hpp"
 
@@ -120,6 +122,45 @@ TEST(EnergyAccounting, ServoWallWorkBalancesTheDisksEnergy) {
   // The former booking missed -(1/2) sum F_k (v_k+1/2 - v_k-1/2) dt, the servo's speed changing
   // with the force: measured 0.21 % of the work here (3.8e-4 J; low_confinement: 1.8 %).
   EXPECT_GT(std::abs(former), 100.0 * std::abs(residual));
+}
+
+// 300 disks compressed by the walls (dashpots, rolling resistance, local damping) for 5000 steps,
+// several neighbour rebuilds: positions, velocities, spins and wall forces with and without
+// the ledger.
+struct Compressed {
+  std::vector<double> state;
+  measure::EnergyLedger ledger;
+};
+Compressed compressed(bool record_energy) {
+  Scene s = test::basic_scene();
+  s.box = {0.0, 0.12, 0.0, 0.24};
+  s.particles.count = 300;
+  s.effects.viscous_damping = true;
+  s.effects.rolling_resistance = true;
+  s.outputs.record.energy = record_energy;
+  Simulation sim(s, generate_particles(s.particles, s.box, 4));
+  sim.walls.velocity = test::compress_stage(0.2).wall_velocity;
+  sim.set_local_damping(0.7);
+  sim.advance(5000);
+  Compressed c;
+  for (const auto* v : {&sim.particles.x, &sim.particles.y, &sim.particles.vx, &sim.particles.vy,
+                        &sim.particles.omega})
+    c.state.insert(c.state.end(), v->begin(), v->end());
+  c.state.insert(c.state.end(), sim.walls.force.begin(), sim.walls.force.end());
+  c.ledger = sim.energy;
+  return c;
+}
+
+TEST(EnergyAccounting, RecordingTheLedgerLeavesTheRunBitwiseUnchanged) {
+  const Compressed plain = compressed(false), recorded = compressed(true);
+  ASSERT_EQ(plain.state.size(), recorded.state.size());
+  for (std::size_t k = 0; k < plain.state.size(); ++k)
+    ASSERT_EQ(plain.state[k], recorded.state[k]) << k; // bitwise: no tolerance
+  // The ledger was kept (the energy kernels ran), and only then.
+  EXPECT_GT(recorded.ledger.dashpot_normal, 0.0);
+  EXPECT_GT(recorded.ledger.slip, 0.0);
+  EXPECT_GT(recorded.ledger.local_damping, 0.0);
+  EXPECT_EQ(plain.ledger.dissipated(), 0.0);
 }
 
 } // namespace
