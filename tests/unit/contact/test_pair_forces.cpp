@@ -208,32 +208,27 @@ template <bool R, bool D, bool B, bool E> void expect_vector_pass_equals_scalar(
   }
 }
 
-TEST(PairForces, VectorisedPassIsBitwiseTheScalarLaw) {
+// All 8 effect combinations, with or without the energy bookkeeping.
+template <bool E> void expect_every_instantiation_equals_scalar() {
   for (bool stale : {false, true}) {
     SCOPED_TRACE(stale ? "radii changed after the constants" : "constants fit");
-    expect_vector_pass_equals_scalar<false, false, false, false>(stale);
-    expect_vector_pass_equals_scalar<false, false, true, false>(stale);
-    expect_vector_pass_equals_scalar<false, true, false, false>(stale);
-    expect_vector_pass_equals_scalar<false, true, true, false>(stale);
-    expect_vector_pass_equals_scalar<true, false, false, false>(stale);
-    expect_vector_pass_equals_scalar<true, false, true, false>(stale);
-    expect_vector_pass_equals_scalar<true, true, false, false>(stale);
-    expect_vector_pass_equals_scalar<true, true, true, false>(stale);
+    expect_vector_pass_equals_scalar<false, false, false, E>(stale);
+    expect_vector_pass_equals_scalar<false, false, true, E>(stale);
+    expect_vector_pass_equals_scalar<false, true, false, E>(stale);
+    expect_vector_pass_equals_scalar<false, true, true, E>(stale);
+    expect_vector_pass_equals_scalar<true, false, false, E>(stale);
+    expect_vector_pass_equals_scalar<true, false, true, E>(stale);
+    expect_vector_pass_equals_scalar<true, true, false, E>(stale);
+    expect_vector_pass_equals_scalar<true, true, true, E>(stale);
   }
 }
 
+TEST(PairForces, VectorisedPassIsBitwiseTheScalarLaw) {
+  expect_every_instantiation_equals_scalar<false>();
+}
+
 TEST(PairForces, VectorisedPassWithEnergyBookkeepingIsBitwiseTheScalarLaw) {
-  for (bool stale : {false, true}) {
-    SCOPED_TRACE(stale ? "radii changed after the constants" : "constants fit");
-    expect_vector_pass_equals_scalar<false, false, false, true>(stale);
-    expect_vector_pass_equals_scalar<false, false, true, true>(stale);
-    expect_vector_pass_equals_scalar<false, true, false, true>(stale);
-    expect_vector_pass_equals_scalar<false, true, true, true>(stale);
-    expect_vector_pass_equals_scalar<true, false, false, true>(stale);
-    expect_vector_pass_equals_scalar<true, false, true, true>(stale);
-    expect_vector_pass_equals_scalar<true, true, false, true>(stale);
-    expect_vector_pass_equals_scalar<true, true, true, true>(stale);
-  }
+  expect_every_instantiation_equals_scalar<true>();
 }
 
 } // namespace
