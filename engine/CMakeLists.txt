@@ -18,6 +18,7 @@ add_library(mhdem_core STATIC
   src/sim/stage_runner.cpp
   src/sim/checkpoint_state.cpp
   src/measure/loops.cpp
+  src/measure/cycle_energy.cpp
   src/measure/contact_stress.cpp
   src/measure/fabric.cpp
   src/measure/force_chains.cpp

@@ -27,8 +27,8 @@ from mhlib import load_yaml as load  # noqa: E402  (reads 1e3 as a number, like 
 KNOBS = ["time_scale", "safety", "particles", "fluid", "coupling"]
 OUTPUTS = ["E_d", "lambda_d", "peak_du", "bonds_broken"]
 COST = ["wall_s", "cpu_s", "steps"]
-COLUMNS = (["knob", "value", "run"] + COST + OUTPUTS + [f"err_{o}" for o in OUTPUTS]
-           + [f"dev_{o}" for o in OUTPUTS])
+COLUMNS = (["knob", "value", "run"] + COST + OUTPUTS + ["dashpot_share"]
+           + [f"err_{o}" for o in OUTPUTS] + [f"dev_{o}" for o in OUTPUTS])
 # Two runs that differ by a 0.1 % longer time step (a change no knob setting is meant to resolve)
 # end in different granular micro-states: DEM is chaotic, so a macroscopic number has a scatter
 # below which a difference in error says nothing. That scatter, measured by the sweep itself as
@@ -71,6 +71,24 @@ def number(row, key):
         return float("nan")
 
 
+def check_dashpot_share(acc, by):
+    """physics.md §7.3: dashpot forces grow with the velocity, so over the same strain path the
+    dashpots dissipate in proportion to the loading rate, and their share of a cycle's dissipation
+    grows with time_scale. Between two values r = ts_hi / ts_lo apart the share must grow by at
+    least r / 2 (the quasi-static viscous work grows by r; the other mechanisms, rate-independent
+    to first order, may grow too: they change by a few tens of % along the knob) and at most r^2
+    (the ringing after each reversal: its kinetic energy, dissipated in the dashpots, grows with
+    the square of the wall speed)."""
+    points = sorted((float(v), number(by[("time_scale", str(v))], "dashpot_share"))
+                    for v in acc["knobs"]["time_scale"])
+    for (lo, share_lo), (hi, share_hi) in zip(points, points[1:]):
+        r, growth = hi / lo, share_hi / share_lo
+        ok = math.isfinite(growth) and r / 2 <= growth <= r * r
+        print(f"dashpot_share  time_scale {lo:g} -> {hi:g}: {share_lo:.4g} -> {share_hi:.4g}, x{growth:.3g} "
+              f"(rate x{r:.3g}; expected x{r / 2:.3g} to x{r * r:.3g}): {'ok' if ok else 'FAIL'}")
+        assert ok, f"dashpot_share along time_scale {lo:g} -> {hi:g}: x{growth:.3g}, expected x{r / 2:.3g}-x{r * r:.3g}"
+
+
 def outputs(root, profile):
     acc = settings(root, profile)
     fig = os.path.join(root, "figures", profile)
@@ -111,6 +129,7 @@ def outputs(root, profile):
                     problems.append(f"{o} along {k}: {devs[a]:.4g} -> {devs[a + 1]:.4g}")
     assert checked > 0, "no knob with three values: the trend check would check nothing"
     assert not problems, f"deviations that shrink away from the accurate end: {problems}"
+    check_dashpot_share(acc, by)
     total = sum(number(r, "wall_s") for r in {r["run"]: r for r in rows}.values())
     print(f"accuracy_cost {profile}: {len(rows)} rows, {len({r['run'] for r in rows})} runs, "
           f"{total:.0f} s of run wall time, {checked} trend checks monotone: ok")

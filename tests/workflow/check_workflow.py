@@ -27,7 +27,8 @@ FIGURES = ["fig05_rate_dependency", "fig07_validation", "fig08_sample_grid",
            "fig17_bond_rates_temperature", "fig18_saturation", "fig19_bond_rates_saturation",
            "fig20_confining", "fig21_bond_rates_confining"]
 SUMMARY_COLUMNS = ["run", "kind", "T_K", "S_MH", "sigma_c_MPa", "amplitude", "q_f_MPa",
-                   "q_cyc_MPa", "E_d_MPa", "lambda_d", "liquefaction_cycle", "wall_s"]
+                   "q_cyc_MPa", "E_d_MPa", "lambda_d", "dashpot_share", "liquefaction_cycle",
+                   "wall_s"]
 
 
 def load(path):
@@ -137,17 +138,23 @@ def outputs(root, profile):
         problems.append(f"summary.csv: missing columns {missing_cols}")
     need = {"monotonic_sand": ["q_f_MPa", "sigma_c_MPa", "wall_s"],
             "monotonic_mhbs": ["q_f_MPa", "T_K", "S_MH", "sigma_c_MPa", "wall_s"],
-            "cyclic_sand": ["q_cyc_MPa", "E_d_MPa", "lambda_d", "sigma_c_MPa", "wall_s"],
-            "cyclic_mhbs": ["q_cyc_MPa", "E_d_MPa", "lambda_d", "T_K", "S_MH", "sigma_c_MPa", "wall_s"],
+            "cyclic_sand": ["q_cyc_MPa", "E_d_MPa", "lambda_d", "dashpot_share", "sigma_c_MPa", "wall_s"],
+            "cyclic_mhbs": ["q_cyc_MPa", "E_d_MPa", "lambda_d", "dashpot_share", "T_K", "S_MH",
+                            "sigma_c_MPa", "wall_s"],
             "specimen": ["wall_s"], "consolidation_sand": ["sigma_c_MPa", "wall_s"]}
     for r in rows:
         cols = list(need.get(r["kind"], ["?"]))
         if r["kind"].startswith("cyclic") and finite(r.get("cycles", "")) and float(r["cycles"]) == 0:
             # no complete cycle (liquefied in the first): no E_d, lambda_d, but a liquefaction cycle
-            cols = [c for c in cols if c not in ("E_d_MPa", "lambda_d")] + ["liquefaction_cycle"]
+            cols = [c for c in cols if c not in ("E_d_MPa", "lambda_d", "dashpot_share")]
+            cols.append("liquefaction_cycle")
         for c in cols:
             if c == "?" or not finite(r.get(c, "")):
                 problems.append(f"summary.csv: {r['run']} ({r['kind']}): {c} = {r.get(c)!r}, expected a finite number")
+        # A share of the dissipated energy (physics.md §7.3): dashpots take part of it, not more.
+        share = r.get("dashpot_share", "")
+        if finite(share) and not 0.0 <= float(share) <= 1.0:
+            problems.append(f"summary.csv: {r['run']}: dashpot_share {share} outside [0, 1]")
         lc = r.get("liquefaction_cycle", "")
         if lc and not finite(lc):
             problems.append(f"summary.csv: {r['run']}: liquefaction_cycle {lc!r} neither empty nor finite")

@@ -78,7 +78,7 @@ rule accuracy_run:
         "--profile {params.profile} --source {input.source} --qf-from {input.qf} --T {params.T} "
         "--S {params.S} --sigma {params.sig} --time-scale {wildcards.ts} --safety {wildcards.sf} "
         "--fluid {wildcards.fluid} --coupling {wildcards.c} --cycles {params.cycles} "
-        "--q-cyc-fraction {params.fraction} && "
+        "--q-cyc-fraction {params.fraction} --record energy && "
         "OMP_NUM_THREADS={threads} OMP_WAIT_POLICY=passive {params.mhdem} run {output.scene} "
         "-o {output.h5} --threads {threads} --timings > {log} 2>&1"
 

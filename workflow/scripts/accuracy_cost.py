@@ -1,7 +1,9 @@
 """accuracy_cost.csv and accuracy_cost.png (issue 9): for each point of the sweep its cost (wall,
 CPU, steps, the --timings parts) and the relative deviation from the reference run of E_d,
 lambda_d, the peak excess pore pressure and the number of bonds broken in the cyclic stage
-(err_*), and from the same knob's most accurate point (dev_*, the convergence along the knob).
+(err_*), and from the same knob's most accurate point (dev_*, the convergence along the knob),
+and the dashpots' share of the energy dissipated in the cycles used (physics.md §7.3: the part
+of lambda_d that scales with the loading rate).
 A run that completes no cycle (the sample failed) has no E_d or lambda_d: its error is inf."""
 import csv
 import math
@@ -38,6 +40,7 @@ def measure(path, first_cycle):
     t0 = float(before[-1]) if len(before) else float("-inf")
     breaks = r.tables.get("bond_breaks", {}).get("time", np.array([]))
     out = {"E_d": e_d, "lambda_d": lam, "cycles_used": used,
+           "dashpot_share": r.dashpot_share(first_cycle),
            "peak_du": float(np.max(s["excess_pore_pressure"])) if len(s["time"]) else float("nan"),
            "bonds_broken": float(np.sum(breaks >= t0)),
            "cycles": sm.get("cycles", float("nan")),
@@ -88,7 +91,7 @@ for row in rows:
                              mhlib.finite(top[key]) else float("inf"))
 
 cols = (["knob", "value", "run", "wall_s", "cpu_s", "steps", "dt", "cycles", "cycles_used",
-         "liquefaction_cycle", "E_d", "lambda_d", "peak_du", "bonds_broken"]
+         "liquefaction_cycle", "E_d", "lambda_d", "dashpot_share", "peak_du", "bonds_broken"]
         + [f"err_{k}" for k, _ in OUTPUTS] + [f"dev_{k}" for k, _ in OUTPUTS]
         + [f"timing_{p}_s" for p in PARTS])
 COUNTS = {"steps", "cycles", "cycles_used", "bonds_broken"}

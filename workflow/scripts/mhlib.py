@@ -70,15 +70,31 @@ class Run:
         return float(cons[-1]["stress"]) if cons else float("nan")
 
     # --- cycles
-    def cycle_means(self, first):
-        """E_d, lambda_d: mean over the cycles numbered >= first (all cycles if fewer)."""
+    def _cycles_used(self, first):
         c = self.tables.get("cycles")
         if c is None or len(c["cycle"]) == 0:
-            return float("nan"), float("nan"), 0
+            return None, None
         use = c["cycle"] >= first
         if not use.any():
             use = np.ones_like(use, dtype=bool)
+        return c, use
+
+    def cycle_means(self, first):
+        """E_d, lambda_d: mean over the cycles numbered >= first (all cycles if fewer)."""
+        c, use = self._cycles_used(first)
+        if c is None:
+            return float("nan"), float("nan"), 0
         return float(np.mean(c["E_d"][use])), float(np.mean(c["lambda_d"][use])), int(use.sum())
+
+    def dashpot_share(self, first):
+        """The dashpots' share of the energy dissipated over the same cycles as cycle_means
+        (sum of W_dashpot / sum of W_dissipated, /cycles with record: energy; physics.md §7.3:
+        the part of lambda_d that scales with the loading rate). NaN without those columns."""
+        c, use = self._cycles_used(first)
+        if c is None or "W_dashpot" not in c:
+            return float("nan")
+        total = float(np.sum(c["W_dissipated"][use]))
+        return float(np.sum(c["W_dashpot"][use])) / total if total > 0.0 else float("nan")
 
     def bond_rates(self):
         """Mean bond strain rates during the shear stage, in %/min of physical time: the schema-v2

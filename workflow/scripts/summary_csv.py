@@ -7,8 +7,9 @@ sys.path.insert(0, snakemake.params.libdir)
 import mhlib  # noqa: E402
 
 COLS = ["run", "kind", "T_K", "S_MH", "sigma_c_MPa", "amplitude", "q_f_MPa", "q_cyc_MPa", "E_d_MPa",
-        "lambda_d", "liquefaction_cycle", "wall_s", "cycles", "cycles_used", "bonds_created",
-        "bonds_broken", "bond_normal_rate_pct_min", "bond_shear_rate_pct_min", "particles", "path"]
+        "lambda_d", "dashpot_share", "liquefaction_cycle", "wall_s", "cycles", "cycles_used",
+        "bonds_created", "bonds_broken", "bond_normal_rate_pct_min", "bond_shear_rate_pct_min",
+        "particles", "path"]
 rows = []
 for path in snakemake.input.runs:
     r = mhlib.Run(path)
@@ -28,7 +29,8 @@ for path in snakemake.input.runs:
     row = {"run": name, "kind": kind, "T_K": mhlib.fmt(r.temperature, 6),
            "S_MH": mhlib.fmt(r.saturation, 4), "sigma_c_MPa": mhlib.fmt(r.sigma_c / 1e6, 4),
            "amplitude": "", "q_f_MPa": mhlib.fmt(sm.get("q_f", float("nan")) / 1e6, 6),
-           "q_cyc_MPa": "", "E_d_MPa": "", "lambda_d": "", "liquefaction_cycle": "",
+           "q_cyc_MPa": "", "E_d_MPa": "", "lambda_d": "", "dashpot_share": "",
+           "liquefaction_cycle": "",
            "wall_s": mhlib.fmt(sm.get("wall_s", float("nan")), 5), "cycles": "", "cycles_used": "",
            "bonds_created": mhlib.fmt(sm.get("bond_count", float("nan")), 8),
            "bonds_broken": mhlib.fmt(sm.get("bonds_broken", float("nan")), 8),
@@ -39,6 +41,7 @@ for path in snakemake.input.runs:
         row["q_cyc_MPa"] = mhlib.fmt(sm.get("q_cyc", float("nan")) / 1e6, 6)
         e, lam, n = r.cycle_means(snakemake.params.first)
         row.update(E_d_MPa=mhlib.fmt(e / 1e6, 6), lambda_d=mhlib.fmt(lam, 6),
+                   dashpot_share=mhlib.fmt(r.dashpot_share(snakemake.params.first), 4),
                    liquefaction_cycle=mhlib.fmt(sm.get("liquefaction_cycle", float("nan")), 4),
                    cycles=mhlib.fmt(sm.get("cycles", float("nan")), 4), cycles_used=str(n))
         if bonded:

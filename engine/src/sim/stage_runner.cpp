@@ -8,6 +8,7 @@
 
 #include "measure/bond_rates.hpp"
 #include "measure/contact_stress.hpp"
+#include "measure/cycle_energy.hpp"
 #include "measure/loops.hpp"
 #include "measure/recorders.hpp"
 #include "mhdem/errors.hpp"
@@ -183,6 +184,7 @@ private:
       loop_q_.clear();
       loop_eps_.clear();
       boundaries_.clear();
+      energy_at_boundaries_.clear();
       cycle_eps_min_ = cycle_eps_max_ = 0.0;
       ++cyclic_stages_;
       moment_suffix_ = cyclic_stages_ == 1 ? "" : "@" + st.name;
@@ -257,6 +259,9 @@ private:
       direction_ = -1.0; // reversal at +q_cyc: a cycle boundary
       add_loop_sample(q, eps);
       boundaries_.push_back(sim_.time);
+      if (scene_.outputs.record.energy)
+        energy_at_boundaries_.push_back(
+            {sim_.energy, sim_.kinetic_energy() + sim_.elastic_energy()});
       cycle_eps_min_ = cycle_eps_max_ = eps;
       if (scene_.outputs.moments) plus_reversal(st);
     } else if (direction_ < 0.0 && q <= -q_cyc_) {
@@ -486,6 +491,7 @@ private:
     }
     a(time_taken_);
     a(strain_taken_);
+    a(energy_at_boundaries_);
   }
 
   // ---- snapshots -------------------------------------------------------------------------------
@@ -583,21 +589,45 @@ private:
     const measure::CycleTable t =
         measure::analyse_cycles(loop_time_, loop_q_, loop_eps_, boundaries_);
     const std::string name = cyclic_tables_++ == 0 ? "cycles" : "cycles_" + st.name;
-    sink_.write_table(name, {
-                                {"cycle", "1", "cycle number", t.cycle},
-                                {"q_max", "Pa", "largest deviator stress in the cycle", t.q_max},
-                                {"q_min", "Pa", "smallest deviator stress", t.q_min},
-                                {"eps_max", "1", "largest axial strain", t.eps_max},
-                                {"eps_min", "1", "smallest axial strain", t.eps_min},
-                                {"E_d", "Pa", "(q_max - q_min)/(eps_max - eps_min)", t.modulus},
-                                {"A_L", "Pa", "loop area (shoelace)", t.area},
-                                {"lambda_d", "1", "A_L / (4 pi A_T)", t.damping_ratio},
-                                {"start_time", "s", "cycle start (+q_cyc reversal)", t.start_time},
-                                {"end_time", "s", "cycle end", t.end_time},
-                            });
+    std::vector<TableColumn> columns = {
+        {"cycle", "1", "cycle number", t.cycle},
+        {"q_max", "Pa", "largest deviator stress in the cycle", t.q_max},
+        {"q_min", "Pa", "smallest deviator stress", t.q_min},
+        {"eps_max", "1", "largest axial strain", t.eps_max},
+        {"eps_min", "1", "smallest axial strain", t.eps_min},
+        {"E_d", "Pa", "(q_max - q_min)/(eps_max - eps_min)", t.modulus},
+        {"A_L", "Pa", "loop area (shoelace)", t.area},
+        {"lambda_d", "1", "A_L / (4 pi A_T)", t.damping_ratio},
+        {"start_time", "s", "cycle start (+q_cyc reversal)", t.start_time},
+        {"end_time", "s", "cycle end", t.end_time},
+    };
+    if (scene_.outputs.record.energy) append_cycle_energy(columns);
+    sink_.write_table(name, columns);
     sink_.set_summary("q_cyc", q_cyc_);
     sink_.set_summary("cycles", static_cast<double>(t.cycle.size()));
     sink_.set_summary("liquefaction_cycle", liquefaction_cycle_ > 0 ? liquefaction_cycle_ : NAN);
+  }
+
+  // The energy split of each cycle (physics.md §7.3), from the ledger at its boundaries.
+  void append_cycle_energy(std::vector<TableColumn>& columns) const {
+    const measure::CycleEnergyTable e = measure::energy_per_cycle(energy_at_boundaries_);
+    columns.insert(
+        columns.end(),
+        {
+            {"W_boundary", "J", "work done by the walls on the disks in the cycle",
+             e.boundary_work},
+            {"W_fluid", "J", "work done by the pore fluid on the disks", e.fluid_work},
+            {"W_dissipated", "J", "energy dissipated by every mechanism below (+ normal-law kinks)",
+             e.dissipated},
+            {"W_stored", "J", "change of the kinetic + elastic energy over the cycle", e.stored},
+            {"W_dashpot", "J", "dissipated in the normal, tangential and rolling dashpots",
+             e.dashpot},
+            {"W_slip", "J", "dissipated in Coulomb sliding and at the rolling limit", e.slip},
+            {"W_hysteresis", "J", "lost in the normal spring hysteresis", e.normal_hysteresis},
+            {"W_bond_breakage", "J", "elastic energy of the bonds that broke", e.bond_breakage},
+            {"W_local_damping", "J", "dissipated by local damping", e.local_damping},
+            {"dashpot_share", "1", "W_dashpot / W_dissipated", e.dashpot_share},
+        });
   }
 
   void write_bond_breaks() {
@@ -728,6 +758,7 @@ private:
   int liquefaction_cycle_ = 0, cyclic_tables_ = 0;
   double bond_threshold_saturation_ = 0.0;
   std::vector<double> loop_time_, loop_q_, loop_eps_, boundaries_;
+  std::vector<measure::BoundaryEnergy> energy_at_boundaries_; // with record: energy
   measure::RecorderSet recorders_;
   std::size_t rate_channel_ = 0; // index of bond_normal_strain_rate in the row (0 = none)
   MidRangeState rate_normal_, rate_shear_;

@@ -72,6 +72,30 @@ with h5py.File(sys.argv[1], "r") as f:
         e = s["energy_local_damping"][()]
         check(e[-1] > 0 and np.all(np.diff(e) >= 0), "local damping work not positive/increasing")
         check(s["fluid_work"][()][-1] == 0.0, "fluid work without fluid")
+    # The energy split of each cycle (/cycles with record: energy; physics.md §7.3).
+    cyc = f["cycles"]
+    cols = cyc.attrs["columns"]
+    cols = (cols.decode() if isinstance(cols, bytes) else cols).split(",")
+    parts = ("W_boundary", "W_fluid", "W_dissipated", "W_stored", "W_dashpot", "W_slip",
+             "W_hysteresis", "W_bond_breakage", "W_local_damping", "dashpot_share")
+    for col in parts:
+        check(col in cols, f"/cycles/{col}: expected with record: energy, got none")
+    if all(col in cols for col in parts) and check(len(cyc["cycle"]) == 2, "two cycles"):
+        w = {col: cyc[col][()] for col in parts}
+        # Per cycle the ledger's balance holds: work in = dissipated + stored. It closes velocity
+        # Verlet's discrete energy identity to ~1e-4 of a run's flows (docs/robustness.md,
+        # "Energy balance"); 1e-3 of the cycle's dissipation leaves that margin (measured: 1e-6).
+        residual = w["W_boundary"] + w["W_fluid"] - w["W_dissipated"] - w["W_stored"]
+        check(np.all(np.abs(residual) <= 1e-3 * w["W_dissipated"]),
+              f"cycle energy balance: residual {residual} J, dissipated {w['W_dissipated']} J")
+        check(np.all(w["W_dissipated"] > 0), "every cycle dissipates")
+        check(np.all((w["dashpot_share"] > 0) & (w["dashpot_share"] < 1)),
+              f"dashpot_share {w['dashpot_share']}: dashpots and sliding both dissipate")
+        check(np.allclose(w["dashpot_share"], w["W_dashpot"] / w["W_dissipated"], rtol=1e-12, atol=0),
+              "dashpot_share = W_dashpot / W_dissipated")
+        check(np.all(w["W_fluid"] == 0.0), "fluid work without fluid")
+        print(f"cycle energy: dissipated {w['W_dissipated']} J, dashpot share {w['dashpot_share']},"
+              f" balance residual {residual} J")
     summary = f["summary"].attrs
     for key in ("bond_normal_strain_rate_shearing", "bond_shear_strain_rate_shearing",
                 "bond_normal_strain_rate_shearing_percent_per_min",
