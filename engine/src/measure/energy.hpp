@@ -25,4 +25,18 @@ struct EnergyLedger {
   }
 };
 
+// The disk-disk contact terms of one step over a stretch of contact slots (pairs or bonds).
+struct ContactWorkSums {
+  double slip = 0.0, normal_hysteresis = 0.0, contact_kinks = 0.0;
+  double dashpot_normal = 0.0, dashpot_tangential = 0.0, dashpot_rolling = 0.0;
+  void add(const ContactWorkSums& o) {
+    slip += o.slip;
+    normal_hysteresis += o.normal_hysteresis;
+    contact_kinks += o.contact_kinks;
+    dashpot_normal += o.dashpot_normal;
+    dashpot_tangential += o.dashpot_tangential;
+    dashpot_rolling += o.dashpot_rolling;
+  }
+};
+
 } // namespace mhdem::measure

@@ -365,19 +365,39 @@ void Simulation::step() {
 
 namespace {
 
-struct DashpotWork {
-  double normal, tangential, rolling; // dissipated [J]
+// One kind of disk-disk contact slots as account_energy reads them; the slip, hysteresis and
+// kink arrays only pairs have (null for bonds).
+struct ContactSlots {
+  const std::int32_t *i, *j;
+  std::size_t size;
+  const double *fn_damp, *fs_damp, *m_damp;
+  const double *slip, *hysteresis, *kink;
 };
 
-// The work of the dashpot parts of n disk-disk contacts (pairs or bonds) with the current
-// velocities, added in contact order; contacts without dashpot force are skipped.
-void add_dashpot_work(const ParticleSet& p, const std::int32_t* ci, const std::int32_t* cj,
-                      std::size_t n, const double* fn_damp, const double* fs_damp,
-                      const double* m_damp, double dt, DashpotWork& sums) {
+// Slots per partial sum. Fixed, not one stretch per thread: the blocks' sums, added in block
+// order, are then the same for any thread count.
+constexpr std::size_t kWorkBlock = 512;
+
+// The work of slots [begin, end) added in slot order: the energy the kernels released there, and
+// the dashpot parts of their forces with the current velocities (contacts without dashpot force
+// are skipped).
+measure::ContactWorkSums stretch_work(const ParticleSet& p, const ContactSlots& c,
+                                      std::size_t begin, std::size_t end, double dt) {
+  // Summed in locals: the result may be returned in place, in memory the compiler cannot tell
+  // from the arrays, and it would store and reload each sum per slot.
+  double released = 0.0, hysteresis = 0.0, kinks = 0.0;
+  if (c.slip)
+    for (std::size_t q = begin; q < end; ++q) {
+      released += c.slip[q];
+      hysteresis += c.hysteresis[q];
+      kinks += c.kink[q];
+    }
   const double *const x = p.x.data(), *const y = p.y.data(), *const vx = p.vx.data(),
                       *const vy = p.vy.data(), *const omega = p.omega.data(), *const r = p.r.data();
-  double normal = sums.normal, tangential = sums.tangential, rolling = sums.rolling;
-  for (std::size_t q = 0; q < n; ++q) {
+  const double *const fn_damp = c.fn_damp, *const fs_damp = c.fs_damp, *const m_damp = c.m_damp;
+  const std::int32_t *const ci = c.i, *const cj = c.j;
+  double normal = 0.0, tangential = 0.0, rolling = 0.0;
+  for (std::size_t q = begin; q < end; ++q) {
     if (fn_damp[q] == 0.0 && fs_damp[q] == 0.0 && m_damp[q] == 0.0) continue;
     const std::int32_t i = ci[q], j = cj[q];
     const double dx = x[j] - x[i], dy = y[j] - y[i];
@@ -390,42 +410,59 @@ void add_dashpot_work(const ParticleSet& p, const std::int32_t* ci, const std::i
     tangential -= fs_damp[q] * slip * dt;
     rolling -= m_damp[q] * (omega[i] - omega[j]) * dt;
   }
-  sums = {normal, tangential, rolling};
+  return {released, hysteresis, kinks, normal, tangential, rolling};
+}
+
+// The work of every slot: blocks in parallel (each thread reads the slots its force pass wrote),
+// then the blocks' sums in block order.
+measure::ContactWorkSums contact_work(const ParticleSet& p, const ContactSlots& c, double dt,
+                                      std::vector<measure::ContactWorkSums>& blocks) {
+  const std::size_t count = (c.size + kWorkBlock - 1) / kWorkBlock;
+  blocks.resize(count); // grows with the contact list only
+  const auto n = static_cast<std::int64_t>(count);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t b = 0; b < n; ++b) {
+    const std::size_t begin = static_cast<std::size_t>(b) * kWorkBlock;
+    blocks[b] = stretch_work(p, c, begin, std::min(c.size, begin + kWorkBlock), dt);
+  }
+  measure::ContactWorkSums total;
+  for (std::size_t b = 0; b < count; ++b) total.add(blocks[b]);
+  return total;
+}
+
+void add_to_ledger(const measure::ContactWorkSums& w, measure::EnergyLedger& e) {
+  e.slip += w.slip;
+  e.normal_hysteresis += w.normal_hysteresis;
+  e.contact_kinks += w.contact_kinks;
+  e.dashpot_normal += w.dashpot_normal;
+  e.dashpot_tangential += w.dashpot_tangential;
+  e.dashpot_rolling += w.dashpot_rolling;
 }
 
 } // namespace
 
 // The work of this step's forces F_k over the step, F_k . v_k dt with the full-step velocity v_k
-// (velocity Verlet applies F_k from v_{k-1/2} to v_{k+1/2}, whose mean is v_k). Serial sums in
-// slot order: the same for every thread count.
+// (velocity Verlet applies F_k from v_{k-1/2} to v_{k+1/2}, whose mean is v_k). Sums in a fixed
+// order (slots, then blocks of slots, then walls): the same for every thread count.
 void Simulation::account_energy() {
   const ParticleSet& p = particles;
   const double dt = dt_;
   measure::EnergyLedger& e = energy;
   const contact::ContactWork& cw = pairs.work;
-  // Accumulated in locals through local pointers: the ledger's fields could alias the arrays, and
-  // the compiler would store and reload each sum per contact. The same additions in the same
-  // order.
-  double slip = e.slip, hysteresis = e.normal_hysteresis, kinks = e.contact_kinks;
-  const double *const slip_work = cw.slip.data(), *const hysteresis_work = cw.hysteresis.data(),
-                      *const kink_work = cw.kink.data();
-  const std::size_t pair_count = pairs.size();
-  for (std::size_t q = 0; q < pair_count; ++q) {
-    slip += slip_work[q];
-    hysteresis += hysteresis_work[q];
-    kinks += kink_work[q];
-  }
-  e.slip = slip;
-  e.normal_hysteresis = hysteresis;
-  e.contact_kinks = kinks;
-  DashpotWork dashpots{e.dashpot_normal, e.dashpot_tangential, e.dashpot_rolling};
-  add_dashpot_work(p, pairs.i.data(), pairs.j.data(), pair_count, cw.fn_damp.data(),
-                   cw.fs_damp.data(), cw.m_damp.data(), dt, dashpots);
-  add_dashpot_work(p, bonds.i.data(), bonds.j.data(), bonds.size(), bonds.fn_damp.data(),
-                   bonds.fs_damp.data(), bonds.m_damp.data(), dt, dashpots);
-  e.dashpot_normal = dashpots.normal;
-  e.dashpot_tangential = dashpots.tangential;
-  e.dashpot_rolling = dashpots.rolling;
+  const ContactSlots pair_slots{pairs.i.data(),    pairs.j.data(),       pairs.size(),
+                                cw.fn_damp.data(), cw.fs_damp.data(),    cw.m_damp.data(),
+                                cw.slip.data(),    cw.hysteresis.data(), cw.kink.data()};
+  const ContactSlots bond_slots{bonds.i.data(),
+                                bonds.j.data(),
+                                bonds.size(),
+                                bonds.fn_damp.data(),
+                                bonds.fs_damp.data(),
+                                bonds.m_damp.data(),
+                                nullptr,
+                                nullptr,
+                                nullptr};
+  add_to_ledger(contact_work(p, pair_slots, dt, work_blocks_), e);
+  add_to_ledger(contact_work(p, bond_slots, dt, work_blocks_), e);
   for (int w = 0; w < kWallCount; ++w) {
     const contact::WallContacts& wc = wall_contacts[w];
     const double sign = kWallInwardSign[w];

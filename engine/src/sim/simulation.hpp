@@ -158,6 +158,7 @@ private:
   std::array<double, kWallCount> wall_spring_force_{}, wall_spring_force_before_{};
   std::vector<double> fluid_fx_, fluid_fy_;                 // fluid force on each disk
   std::vector<double> damping_fx_, damping_fy_, damping_t_; // local damping force on each disk
+  std::vector<measure::ContactWorkSums> work_blocks_;       // account_energy's partial sums
 };
 
 } // namespace mhdem
