@@ -6,27 +6,33 @@
 
 namespace mhdem::measure {
 
+namespace {
+
+// Sum of -f_i (x) l over disk-disk contacts, with f_i the force on i and l the branch vector
+// from i to j (the tensor is not yet symmetrised).
+struct BranchSums {
+  double xx = 0.0, yy = 0.0, xy = 0.0, yx = 0.0;
+  void add(const ParticleSet& p, std::int32_t i, std::int32_t j, const contact::PairLoad& f) {
+    const double lx = p.x[j] - p.x[i], ly = p.y[j] - p.y[i];
+    xx -= f.fx * lx;
+    yy -= f.fy * ly;
+    xy -= f.fx * ly;
+    yx -= f.fy * lx;
+  }
+};
+
+} // namespace
+
 StressTensor contact_stress(const Simulation& sim) {
   const ParticleSet& p = sim.particles;
-  double sxx = 0.0, syy = 0.0, sxy = 0.0, syx = 0.0;
+  BranchSums s;
   const auto& c = sim.pairs;
-  for (std::size_t q = 0; q < c.size(); ++q) {
-    if (c.normal_force[q] == 0.0 && c.shear_force_total[q] == 0.0) continue;
-    const double lx = p.x[c.j[q]] - p.x[c.i[q]], ly = p.y[c.j[q]] - p.y[c.i[q]];
-    // -f_i (x) l with f_i the force on i.
-    sxx -= c.load[q].fx * lx;
-    syy -= c.load[q].fy * ly;
-    sxy -= c.load[q].fx * ly;
-    syx -= c.load[q].fy * lx;
-  }
+  for (std::size_t q = 0; q < c.size(); ++q)
+    if (c.normal_force[q] != 0.0 || c.shear_force_total[q] != 0.0)
+      s.add(p, c.i[q], c.j[q], c.load[q]);
   const auto& b = sim.bonds; // bond forces count (physics.md §8)
-  for (std::size_t q = 0; q < b.size(); ++q) {
-    const double lx = p.x[b.j[q]] - p.x[b.i[q]], ly = p.y[b.j[q]] - p.y[b.i[q]];
-    sxx -= b.load[q].fx * lx;
-    syy -= b.load[q].fy * ly;
-    sxy -= b.load[q].fx * ly;
-    syx -= b.load[q].fy * lx;
-  }
+  for (std::size_t q = 0; q < b.size(); ++q) s.add(p, b.i[q], b.j[q], b.load[q]);
+  double sxx = s.xx, syy = s.yy;
   for (int w = 0; w < kWallCount; ++w) {
     const auto& wc = sim.wall_contacts[w];
     for (std::size_t q = 0; q < wc.particle.size(); ++q) {
@@ -42,7 +48,7 @@ StressTensor contact_stress(const Simulation& sim) {
     }
   }
   const double area = sim.walls.area() * sim.thickness();
-  return {sxx / area, syy / area, 0.5 * (sxy + syx) / area};
+  return {sxx / area, syy / area, 0.5 * (s.xy + s.yx) / area};
 }
 
 } // namespace mhdem::measure
