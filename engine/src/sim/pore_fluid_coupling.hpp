@@ -43,6 +43,13 @@ public:
               double solid_area, double mean_diameter, double elapsed);
   // Adds the fluid forces of the last update to the disks (every step).
   void add_forces(ParticleSet& particles, const Walls& walls) const;
+  // Whether add_forces changes any disk's force: the grid's drag and pressure gradient, or the
+  // pore pressure pushing the disks along the walls; the lumped fluid with boundary mode walls
+  // pushes only the walls.
+  bool pushes_disks() const {
+    return mode_ != FluidMode::none &&
+           (!lumped_ || boundary_mode_ == BoundaryPressureMode::particles);
+  }
   // Boundary mode walls: adds the pore pressure's push p L L_z to each wall's force (every step,
   // after the disk–wall contact forces), so the walls carry the total stress.
   void add_wall_pressure(Walls& walls) const;

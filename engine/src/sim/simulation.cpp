@@ -301,7 +301,7 @@ void Simulation::step() {
   if (gravity_on_) add_gravity();
   timings.lap(StepPhase::contacts);
   if (fluid_) {
-    if (pipeline_.energy) {
+    if (pipeline_.energy && fluid_->pushes_disks()) {
       fluid_fx_ = p.fx; // copies into kept buffers: the fluid's share is the difference
       fluid_fy_ = p.fy;
       couple_fluid();
@@ -490,7 +490,7 @@ void Simulation::account_energy() {
     for (std::size_t i = 0; i < p.size(); ++i)
       e.local_damping -=
           (damping_fx_[i] * p.vx[i] + damping_fy_[i] * p.vy[i] + damping_t_[i] * p.omega[i]) * dt;
-  if (fluid_)
+  if (fluid_ && fluid_->pushes_disks()) // else the fluid's work on the disks is exactly 0
     for (std::size_t i = 0; i < p.size(); ++i)
       e.fluid_work += (fluid_fx_[i] * p.vx[i] + fluid_fy_[i] * p.vy[i]) * dt;
 }
