@@ -54,7 +54,8 @@ folder). The file is written as OUT.h5.partial and renamed when the run complete
   --quiet               no progress display
   --checkpoint-every N  write OUT.h5.ckpt every N steps (= --set outputs.checkpoint_every=N)
   --resume              continue from OUT.h5.ckpt if present (same scene, config and mhdem
-                        version); the result is bitwise the one of an uninterrupted run
+                        version; the checkpoint interval may differ); the result is bitwise
+                        the one of an uninterrupted run
   --timings             print the wall time spent in each part of the step (neighbours,
                         contacts, bonds, fluid, integration, recorders, output, control) and
                         store it as /summary@timing_<part>_s; the results are unchanged
@@ -219,7 +220,7 @@ int cmd_run(const Options& o, int argc, char** argv) {
       if (resume->code_version != kVersion)
         throw mhdem::ConfigError(ckpt + ": expected a checkpoint of mhdem " + kVersion +
                                  ", got one of mhdem " + resume->code_version);
-      if (resume->config != run.resolved_yaml)
+      if (resume->config != run.resume_config)
         throw mhdem::ConfigError(ckpt + ": expected a checkpoint of this scene and config (" +
                                  o.target +
                                  " with these --set values), got one of a different config");
@@ -242,7 +243,7 @@ int cmd_run(const Options& o, int argc, char** argv) {
   mhdem::CheckpointControl checkpoints;
   checkpoints.every = every;
   checkpoints.write = [&](const std::string& state) {
-    mhdem::io::write_checkpoint(ckpt, {kVersion, run.resolved_yaml, state, sink.journal()});
+    mhdem::io::write_checkpoint(ckpt, {kVersion, run.resume_config, state, sink.journal()});
   };
   if (resume) {
     sink.replay(resume->journal);

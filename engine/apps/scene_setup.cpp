@@ -88,6 +88,9 @@ PreparedRun prepare_run(const std::string& scene_path, const std::vector<std::st
                         " s would exceed the stable limit 2/omega_max = " + describe(limit) + " s)",
                     describe(scene.time_step.safety));
   run.resolved_yaml = io::emit_resolved_yaml(scene);
+  Scene without_interval = scene;
+  without_interval.outputs.checkpoint_every = 0;
+  run.resume_config = io::emit_resolved_yaml(without_interval);
   return run;
 }
 

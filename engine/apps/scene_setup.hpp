@@ -16,6 +16,9 @@ struct PreparedRun {
   io::LoadedScene loaded;
   InitialParticles particles;
   std::string resolved_yaml; // complete config incl. derived values (skin, time step)
+  // The same without the checkpoint interval (results do not depend on it): what a checkpoint
+  // must have been written under to be resumed by this run.
+  std::string resume_config;
   std::unique_ptr<Simulation> simulation;
 };
 

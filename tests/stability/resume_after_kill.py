@@ -3,8 +3,9 @@
 SIGKILL at a random moment (seeded) after its first checkpoint, then `mhdem run --resume`, gives
 an OUT.h5 whose datasets and attributes are bitwise those of an uninterrupted run (except
 /provenance and the clock readings wall_s, cpu_s, timing_* in /summary). Also: --resume without
-a checkpoint starts over (one line), a checkpoint of another config is refused (exit 2, one line), and an unwritable output folder is a
-one-line error that leaves no file.
+a checkpoint starts over (one line), a checkpoint of another config is refused (exit 2, one line),
+one taken at another checkpoint interval is resumed, and an unwritable output folder is a one-line
+error that leaves no file.
 usage: resume_after_kill.py MHDEM WORKDIR SCENE.yaml [--set ...]..."""
 import os
 import random
@@ -14,8 +15,16 @@ import subprocess
 import sys
 import time
 
+import h5py
+
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
 from h5_contents import contents as collect  # noqa: E402
+
+
+def config_lines(path):
+    with h5py.File(path, "r") as f:
+        text = f["config"][()]
+    return (text.decode() if isinstance(text, bytes) else text).splitlines()
 
 
 def main():
@@ -63,6 +72,22 @@ def main():
                        capture_output=True, text=True)
     assert r.returncode == 2 and r.stderr.count("\n") == 1 and "different config" in r.stderr, \
         (r.returncode, r.stderr)
+    # Another checkpoint interval (results do not depend on it): resumed all the same, and only
+    # /config's checkpoint_every line tells the two results apart.
+    p = subprocess.Popen(base + ["-o", out])
+    while not os.path.exists(ckpt) and p.poll() is None:
+        time.sleep(0.01)
+    p.send_signal(signal.SIGKILL)
+    p.wait()
+    other = [mhdem, "run", scene, "--quiet", "--checkpoint-every", "250"] + extra
+    r = subprocess.run(other + ["-o", out, "--resume"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    c = collect(out)
+    assert c.keys() == a.keys()
+    assert [k for k in a if a[k] != c[k]] == ["/config"], [k for k in a if a[k] != c[k]][:10]
+    changed = set(config_lines(ref)) ^ set(config_lines(out))
+    assert all("checkpoint_every" in line for line in changed), changed
+    print("resumed with another checkpoint interval: identical but for /config's interval")
     # Unwritable output folder: one line, no file.
     r = subprocess.run(base + ["-o", os.path.join(work, "missing", "x.h5")],
                        capture_output=True, text=True)

@@ -48,12 +48,14 @@ void BondStore::add(std::int32_t a, std::int32_t b, const BondConstants& k) {
   load.push_back(PairLoad{});
   broke.push_back(BondBreak::intact);
   needs_exact_check.push_back(0);
+  for (auto* v : {&dashpot_normal, &dashpot_shear, &dashpot_rolling}) v->clear(); // for all again
 }
 
 void BondStore::derive() {
   needs_exact_check.resize(width.size());
   inv_width.resize(width.size());
   std::transform(width.begin(), width.end(), inv_width.begin(), [](double w) { return 1.0 / w; });
+  for (auto* v : {&dashpot_normal, &dashpot_shear, &dashpot_rolling}) v->clear();
 }
 
 void BondStore::index(std::size_t particle_count) {
@@ -74,9 +76,12 @@ void BondStore::index(std::size_t particle_count) {
 }
 
 std::size_t BondStore::remove_broken() {
-  // The energy kernels' dashpot parts (sized only with `record: [energy]`) are read after the
-  // removal (Simulation::account_energy), so they move with their bonds.
-  const std::array<std::vector<double>*, 3> energy_columns{&fn_damp, &fs_damp, &m_damp};
+  // Columns that are sized only some of the time move with their bonds when they are: the energy
+  // kernels' dashpot parts (only with `record: [energy]`; read after the removal by
+  // Simulation::account_energy) and the dashpot coefficients (once prepared). Else they are
+  // emptied (the coefficients then wait for prepare_bond_dashpots).
+  const std::array<std::vector<double>*, 6> optional_columns{
+      &fn_damp, &fs_damp, &m_damp, &dashpot_normal, &dashpot_shear, &dashpot_rolling};
   std::size_t kept = 0;
   const std::size_t n = size();
   for (std::size_t k = 0; k < n; ++k) {
@@ -85,7 +90,7 @@ std::size_t BondStore::remove_broken() {
       i[kept] = i[k];
       j[kept] = j[k];
       for_each_column(*this, [&](auto& v) { v[kept] = v[k]; });
-      for (auto* v : energy_columns)
+      for (auto* v : optional_columns)
         if (v->size() == n) (*v)[kept] = (*v)[k];
     }
     broke[kept] = BondBreak::intact;
@@ -96,8 +101,7 @@ std::size_t BondStore::remove_broken() {
   broke.resize(kept);
   needs_exact_check.resize(kept);
   for_each_column(*this, [&](auto& v) { v.resize(kept); });
-  for (auto* v : energy_columns)
-    if (v->size() == n) v->resize(kept);
+  for (auto* v : optional_columns) v->resize(v->size() == n ? kept : 0);
   return n - kept;
 }
 
@@ -107,6 +111,7 @@ void BondStore::clear() {
   broke.clear();
   needs_exact_check.clear();
   for_each_column(*this, [](auto& v) { v.clear(); });
+  for (auto* v : {&dashpot_normal, &dashpot_shear, &dashpot_rolling}) v->clear();
   breaks.clear();
   activated = 0;
 }

@@ -63,6 +63,11 @@ public:
   // 1 / width, derived from width (never stored in a checkpoint): the force pass's strength
   // bound multiplies by it instead of dividing per bond and step.
   std::vector<double> inv_width;
+  // The dashpot coefficients of each bond's disks (pair_dashpots: the bond carries its contact's
+  // dashpots while the disks are apart), derived from the disks and the contact parameters by
+  // prepare_bond_dashpots (mh_bond_law.hpp), never stored in a checkpoint. Shorter than the
+  // store (empty) after bonds are added or restored, until prepared again.
+  std::vector<double> dashpot_normal, dashpot_shear, dashpot_rolling;
   // Spring state: normal displacement u_n^b (compression +), shear force, moment.
   std::vector<double> normal_displacement, shear_force, moment;
   // Written by the force pass every step: the force of the bond part plus the dashpots the bond
@@ -83,8 +88,13 @@ public:
   std::int64_t activated = 0;         // bonds created by activation
 
   std::size_t size() const { return i.size(); }
+  bool dashpots_prepared() const {
+    return dashpot_normal.size() == size() && dashpot_shear.size() == size() &&
+           dashpot_rolling.size() == size();
+  }
   void add(std::int32_t a, std::int32_t b, const BondConstants& k);
-  // Recomputes the derived columns (inv_width) from the stored ones, e.g. after a restore.
+  // Recomputes inv_width from the stored columns and drops the dashpot columns (their disks are
+  // not known here), e.g. after a restore.
   void derive();
   // Rebuilds the per-particle index after bonds were added or removed.
   void index(std::size_t particle_count);

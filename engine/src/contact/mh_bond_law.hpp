@@ -10,6 +10,7 @@
 
 #include "contact/bond_store.hpp"
 #include "contact/contact_parameters.hpp"
+#include "contact/pair_dashpots.hpp"
 #include "contact/pair_kinematics.hpp"
 #include "contact/unbonded_law.hpp"
 #include "core/particle_set.hpp"
@@ -111,10 +112,24 @@ inline bool surely_intact(double fn, double fs, double m, double area, double in
   return s.usable & u_inside & normal_range & inside;
 }
 
+// Fills the dashpot columns of b (pair_dashpots of each bond's disks) for the disks of p and the
+// parameters k; the force pass with dashpots reads them (b.dashpots_prepared()). Outside
+// parallel regions.
+inline void prepare_bond_dashpots(const ParticleSet& p, BondStore& b, const ContactParameters& k) {
+  const std::size_t n = b.size();
+  for (auto* v : {&b.dashpot_normal, &b.dashpot_shear, &b.dashpot_rolling}) v->resize(n);
+  for (std::size_t q = 0; q < n; ++q) {
+    const std::int32_t i = b.i[q], j = b.j[q];
+    const PairDashpots c = pair_dashpots(p.mass[i], p.mass[j], common_radius(p.r[i], p.r[j]), k);
+    b.dashpot_normal[q] = c.normal;
+    b.dashpot_shear[q] = c.shear;
+    b.dashpot_rolling[q] = c.rolling;
+  }
+}
+
 struct BondForceArgs {
   const ParticleSet* particles;
   BondStore* bonds;
-  const ContactParameters* params;
   const BondStrengthLaw* law;
   double water_pressure;             // sigma_w [Pa] (lumped or dry mode)
   const double* bond_water_pressure; // per bond (grid mode), or nullptr
@@ -122,7 +137,8 @@ struct BondForceArgs {
 };
 
 // Writes each bond's force into its slots and flags in `broke` the bonds that break this step
-// (their force is already zero). Called inside a parallel region (orphaned omp for).
+// (their force is already zero). Called inside a parallel region (orphaned omp for). Damping:
+// needs the dashpot columns prepared (prepare_bond_dashpots).
 // Energy: also writes the dashpot parts into bonds->fn_damp, fs_damp, m_damp (sized by the
 // caller). Two passes: the first, vectorised, advances every bond's springs and writes its force
 // as if intact, flagging the bonds the strength bound cannot clear; the second evaluates the
@@ -131,7 +147,6 @@ template <bool Damping, bool Energy, bool PerBondFloor>
 void bond_forces_pass(const BondForceArgs& a) {
   const ParticleSet& p = *a.particles;
   BondStore& b = *a.bonds;
-  const ContactParameters& k = *a.params;
   const BondStrengthLaw& law = *a.law;
   const double dt = a.dt, lz = law.thickness, inv_lz = 1.0 / lz;
   const std::int64_t n = static_cast<std::int64_t>(b.size());
@@ -149,13 +164,16 @@ void bond_forces_pass(const BondForceArgs& a) {
   // compiler reload every vector's data pointer on each bond.
   const double *const x = p.x.data(), *const y = p.y.data(), *const vx = p.vx.data(),
                       *const vy = p.vy.data(), *const omega = p.omega.data(),
-                      *const radius = p.r.data(), *const mass = p.mass.data();
+                      *const radius = p.r.data();
   const std::int32_t *const bi = b.i.data(), *const bj = b.j.data();
   const double *const kn = b.kn.data(), *const ks = b.ks.data(), *const kr = b.kr.data(),
                       *const width = b.width.data(), *const inv_width = b.inv_width.data(),
                       *const mean_thickness = b.mean_thickness.data(),
                       *const shear_factor = b.shear_factor.data(),
                       *const rolling_factor = b.rolling_factor.data();
+  [[maybe_unused]] const double *const dashpot_normal = b.dashpot_normal.data(),
+                                       *const dashpot_shear = b.dashpot_shear.data(),
+                                       *const dashpot_rolling = b.dashpot_rolling.data();
   double *const normal_displacement = b.normal_displacement.data(),
                 *const shear_force = b.shear_force.data(), *const moment_store = b.moment.data(),
                 *const normal_strain_rate = b.normal_strain_rate.data(),
@@ -166,8 +184,6 @@ void bond_forces_pass(const BondForceArgs& a) {
                                  *const m_damp = b.m_damp.data();
   BondBreak* const broke = b.broke.data();
   std::int32_t* const exact = b.needs_exact_check.data();
-  const double damping_ratio = k.damping_ratio, kn_particle = k.kn, ks_particle = k.ks,
-               rolling_beta = k.rolling_beta;
 #pragma omp for simd schedule(simd : static)
   for (std::int64_t q = 0; q < n; ++q) {
     const std::int32_t i = bi[q], j = bj[q];
@@ -206,16 +222,12 @@ void bond_forces_pass(const BondForceArgs& a) {
     double f_normal = fn, f_shear = fs, moment = m;
     if constexpr (Damping) {
       // While the disks overlap, the particle kernel carries the dashpots of this contact.
-      const double meff = mass[i] * mass[j] / (mass[i] + mass[j]);
-      const double cn = damping_ratio * 2.0 * std::sqrt(meff * kn_particle);
-      const double w = common_radius(radius[i], radius[j]) * rolling_beta;
       const bool apart = d >= radius[i] + radius[j];
       // Each sum as the single-pass kernel wrote it (x += a * b), then a select: the same
       // contraction into an FMA as before, so the vectorised pass stays bitwise identical.
-      const double fn_damped = f_normal + cn * approach_rate;
-      const double fs_damped =
-          f_shear - damping_ratio * 2.0 * std::sqrt(meff * ks_particle) * slip_rate;
-      const double m_damped = moment - w * w * cn / 12.0 * rotation_rate;
+      const double fn_damped = f_normal + dashpot_normal[q] * approach_rate;
+      const double fs_damped = f_shear - dashpot_shear[q] * slip_rate;
+      const double m_damped = moment - dashpot_rolling[q] * rotation_rate;
       f_normal = apart ? fn_damped : f_normal;
       f_shear = apart ? fs_damped : f_shear;
       moment = apart ? m_damped : moment;

@@ -12,6 +12,7 @@
 #include "contact/bond_store.hpp"
 #include "contact/contact_parameters.hpp"
 #include "contact/contact_store.hpp"
+#include "contact/pair_dashpots.hpp"
 #include "contact/pair_kinematics.hpp"
 #include "contact/unbonded_law.hpp"
 #include "core/particle_set.hpp"
@@ -35,11 +36,10 @@ inline ContactStore::Constants pair_constants(const ParticleSet& p, std::int32_t
   c.rj = p.r[j];
   c.rbar = common_radius(p.r[i], p.r[j]);
   c.km = rolling_stiffness(k.kn, k.rolling_beta, c.rbar);
-  const double meff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
-  c.cn = k.damping_ratio * 2.0 * std::sqrt(meff * k.kn);
-  c.cs = k.damping_ratio * 2.0 * std::sqrt(meff * k.ks);
-  const double b = c.rbar * k.rolling_beta;
-  c.cm = b * b * c.cn / 12.0;
+  const PairDashpots dashpots = pair_dashpots(p.mass[i], p.mass[j], c.rbar, k);
+  c.cn = dashpots.normal;
+  c.cs = dashpots.shear;
+  c.cm = dashpots.rolling;
   return c;
 }
 

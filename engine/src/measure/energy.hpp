@@ -1,10 +1,24 @@
 #pragma once
 // Cumulative energy terms of a run (record: energy; docs/model.md "Energy terms"), in J from the
 // run start. Filled by Simulation::account_energy after each step from the per-contact work the
-// energy kernels write; the sums run serially in slot order, so they do not depend on the thread
-// count.
+// energy kernels write; the sums run in a fixed order (fixed blocks of slots, then the blocks in
+// order), so they do not depend on the thread count.
 
 namespace mhdem::measure {
+
+// The disk-disk contact terms of one step over a stretch of contact slots (pairs or bonds).
+struct ContactWorkSums {
+  double slip = 0.0, normal_hysteresis = 0.0, contact_kinks = 0.0;
+  double dashpot_normal = 0.0, dashpot_tangential = 0.0, dashpot_rolling = 0.0;
+  void add(const ContactWorkSums& o) {
+    slip += o.slip;
+    normal_hysteresis += o.normal_hysteresis;
+    contact_kinks += o.contact_kinks;
+    dashpot_normal += o.dashpot_normal;
+    dashpot_tangential += o.dashpot_tangential;
+    dashpot_rolling += o.dashpot_rolling;
+  }
+};
 
 struct EnergyLedger {
   double dashpot_normal = 0.0;     // normal dashpots (disk-disk, bonds, walls)
@@ -18,24 +32,19 @@ struct EnergyLedger {
   double boundary_work = 0.0;      // work done by the walls (contact forces) on the disks
   double fluid_work = 0.0;         // work done by the pore fluid on the disks (not the walls)
 
+  void add(const ContactWorkSums& w) {
+    slip += w.slip;
+    normal_hysteresis += w.normal_hysteresis;
+    contact_kinks += w.contact_kinks;
+    dashpot_normal += w.dashpot_normal;
+    dashpot_tangential += w.dashpot_tangential;
+    dashpot_rolling += w.dashpot_rolling;
+  }
+
   // Everything that left the disks' mechanical energy (KE + elastic) for good.
   double dissipated() const {
     return dashpot_normal + dashpot_tangential + dashpot_rolling + local_damping + slip +
            normal_hysteresis + bond_breakage + contact_kinks;
-  }
-};
-
-// The disk-disk contact terms of one step over a stretch of contact slots (pairs or bonds).
-struct ContactWorkSums {
-  double slip = 0.0, normal_hysteresis = 0.0, contact_kinks = 0.0;
-  double dashpot_normal = 0.0, dashpot_tangential = 0.0, dashpot_rolling = 0.0;
-  void add(const ContactWorkSums& o) {
-    slip += o.slip;
-    normal_hysteresis += o.normal_hysteresis;
-    contact_kinks += o.contact_kinks;
-    dashpot_normal += o.dashpot_normal;
-    dashpot_tangential += o.dashpot_tangential;
-    dashpot_rolling += o.dashpot_rolling;
   }
 };
 

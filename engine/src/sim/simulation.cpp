@@ -166,7 +166,6 @@ void Simulation::compute_forces() {
   const contact::PairForceArgs args{&particles, &pairs, &params_, dt_};
   const contact::BondForceArgs bond_args{&particles,
                                          &bonds,
-                                         &params_,
                                          &bond_law_,
                                          water_pressure_,
                                          bond_water_pressure_.size() == bonds.size() &&
@@ -175,6 +174,9 @@ void Simulation::compute_forces() {
                                              : nullptr,
                                          dt_};
   const bool with_bonds = pipeline_.bond_kernel != nullptr;
+  // After activation or a restore (radii, masses and the damping parameters are fixed in a run).
+  if (with_bonds && !bonds.dashpots_prepared())
+    contact::prepare_bond_dashpots(particles, bonds, params_);
   if (pipeline_.energy) { // sized once per contact-list change (no allocation otherwise)
     pairs.work.resize(pairs.size());
     for (auto& wc : wall_contacts) wc.work.resize(wc.particle.size());
@@ -430,15 +432,6 @@ measure::ContactWorkSums contact_work(const ParticleSet& p, const ContactSlots& 
   return total;
 }
 
-void add_to_ledger(const measure::ContactWorkSums& w, measure::EnergyLedger& e) {
-  e.slip += w.slip;
-  e.normal_hysteresis += w.normal_hysteresis;
-  e.contact_kinks += w.contact_kinks;
-  e.dashpot_normal += w.dashpot_normal;
-  e.dashpot_tangential += w.dashpot_tangential;
-  e.dashpot_rolling += w.dashpot_rolling;
-}
-
 } // namespace
 
 // The work of this step's forces F_k over the step, F_k . v_k dt with the full-step velocity v_k
@@ -461,8 +454,8 @@ void Simulation::account_energy() {
                                 nullptr,
                                 nullptr,
                                 nullptr};
-  add_to_ledger(contact_work(p, pair_slots, dt, work_blocks_), e);
-  add_to_ledger(contact_work(p, bond_slots, dt, work_blocks_), e);
+  e.add(contact_work(p, pair_slots, dt, work_blocks_));
+  e.add(contact_work(p, bond_slots, dt, work_blocks_));
   for (int w = 0; w < kWallCount; ++w) {
     const contact::WallContacts& wc = wall_contacts[w];
     const double sign = kWallInwardSign[w];

@@ -57,7 +57,7 @@ struct BondedPair {
     p.vx = {0.0, vx};
     p.vy = {0.0, vy};
     p.omega = {omega0, omega1};
-    bond_forces<false>({&p, &bonds, &params, &law, kSigmaW, nullptr, kDt});
+    bond_forces<false>({&p, &bonds, &law, kSigmaW, nullptr, kDt});
     p.x[1] += vx * kDt;
     p.y[1] += vy * kDt;
     return bonds.size() ? bonds.broke[0] : BondBreak::intact;

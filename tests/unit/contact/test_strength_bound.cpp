@@ -83,13 +83,14 @@ struct Bonds {
       pressure.push_back(kSigmaW * (0.5 + uniform()));
     }
     bonds.index(p.size());
+    prepare_bond_dashpots(p, bonds, params);
     p.vx = vx;
     p.vy = vy;
     p.omega = w;
   }
 
   void step(bool grid) {
-    bond_forces<true>({&p, &bonds, &params, &law, kSigmaW, grid ? pressure.data() : nullptr, kDt});
+    bond_forces<true>({&p, &bonds, &law, kSigmaW, grid ? pressure.data() : nullptr, kDt});
   }
   void move_and_remove_broken(bool grid) {
     for (std::size_t m = 0; m < p.size(); ++m) {

@@ -59,8 +59,8 @@ Scene bonded_cyclic_scene(FluidMode mode) {
   y.inertial_error = 1e9;
   y.inertial_warning = 1e9;
   y.amplitude = CyclicAmplitude::stress_ratio;
-  y.stress_ratio = 0.005; // small enough that the grid run completes cycles (/cycles rows)
-  y.end.duration = 3.0e-3;
+  y.stress_ratio = 0.005; // small enough that the runs complete cycles (/cycles rows)
+  y.end.duration = 7.0e-3;
   y.max_steps = 4000000;
   s.stages = {c, a, h, y};
   RequestedSnapshot t;
@@ -166,11 +166,11 @@ void check_resume(FluidMode mode) {
               static_cast<std::size_t>(straight.steps), straight.checkpoints.size(),
               straight.sink.snapshots.size(), straight.sink.table("cycles", "cycle").size(),
               straight.sink.tables.at("bond_breaks").front().values.size());
-  // The grid run completes cycles, so its /cycles table and the state kept at cycle boundaries
-  // (the energy split) are compared across a resume; the lumped run completes none.
-  if (mode == FluidMode::grid) {
-    EXPECT_GT(straight.sink.table("cycles", "cycle").size(), 10u);
-  }
+  // Both runs complete cycles, so the /cycles table and the state kept at cycle boundaries (the
+  // energy split) are compared across a resume. (The specimen enters the cyclic stage at
+  // q = -2.6 MPa, lumped, or -1.8 MPa, grid: the first +q_cyc reversal comes after ~1 % strain,
+  // at 3e-3 s in the grid run but not before 3e-3 s in the lumped one.)
+  EXPECT_GT(straight.sink.table("cycles", "cycle").size(), 10u);
   // Resume from a checkpoint in the middle (compression) and the last one (cyclic).
   const std::size_t n = straight.checkpoints.size();
   for (const std::size_t k : {n / 2, n - 1}) {
