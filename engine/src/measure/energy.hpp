@@ -6,18 +6,22 @@
 
 namespace mhdem::measure {
 
+// Adds the six disk-disk contact terms of `w` to the fields of the same names of `to` (partial
+// sums or the ledger), always in this order.
+template <typename Totals, typename Terms> void add_contact_terms(Totals& to, const Terms& w) {
+  to.slip += w.slip;
+  to.normal_hysteresis += w.normal_hysteresis;
+  to.contact_kinks += w.contact_kinks;
+  to.dashpot_normal += w.dashpot_normal;
+  to.dashpot_tangential += w.dashpot_tangential;
+  to.dashpot_rolling += w.dashpot_rolling;
+}
+
 // The disk-disk contact terms of one step over a stretch of contact slots (pairs or bonds).
 struct ContactWorkSums {
   double slip = 0.0, normal_hysteresis = 0.0, contact_kinks = 0.0;
   double dashpot_normal = 0.0, dashpot_tangential = 0.0, dashpot_rolling = 0.0;
-  void add(const ContactWorkSums& o) {
-    slip += o.slip;
-    normal_hysteresis += o.normal_hysteresis;
-    contact_kinks += o.contact_kinks;
-    dashpot_normal += o.dashpot_normal;
-    dashpot_tangential += o.dashpot_tangential;
-    dashpot_rolling += o.dashpot_rolling;
-  }
+  void add(const ContactWorkSums& o) { add_contact_terms(*this, o); }
 };
 
 struct EnergyLedger {
@@ -32,14 +36,7 @@ struct EnergyLedger {
   double boundary_work = 0.0;      // work done by the walls (contact forces) on the disks
   double fluid_work = 0.0;         // work done by the pore fluid on the disks (not the walls)
 
-  void add(const ContactWorkSums& w) {
-    slip += w.slip;
-    normal_hysteresis += w.normal_hysteresis;
-    contact_kinks += w.contact_kinks;
-    dashpot_normal += w.dashpot_normal;
-    dashpot_tangential += w.dashpot_tangential;
-    dashpot_rolling += w.dashpot_rolling;
-  }
+  void add(const ContactWorkSums& w) { add_contact_terms(*this, w); }
 
   // Everything that left the disks' mechanical energy (KE + elastic) for good.
   double dissipated() const {
