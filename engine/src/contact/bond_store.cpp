@@ -48,14 +48,18 @@ void BondStore::add(std::int32_t a, std::int32_t b, const BondConstants& k) {
   load.push_back(PairLoad{});
   broke.push_back(BondBreak::intact);
   needs_exact_check.push_back(0);
-  for (auto* v : {&dashpot_normal, &dashpot_shear, &dashpot_rolling}) v->clear(); // for all again
+  drop_dashpots(); // for all again
+}
+
+void BondStore::drop_dashpots() {
+  for (auto* v : {&dashpot_normal, &dashpot_shear, &dashpot_rolling}) v->clear();
 }
 
 void BondStore::derive() {
   needs_exact_check.resize(width.size());
   inv_width.resize(width.size());
   std::transform(width.begin(), width.end(), inv_width.begin(), [](double w) { return 1.0 / w; });
-  for (auto* v : {&dashpot_normal, &dashpot_shear, &dashpot_rolling}) v->clear();
+  drop_dashpots();
 }
 
 void BondStore::index(std::size_t particle_count) {
@@ -111,7 +115,7 @@ void BondStore::clear() {
   broke.clear();
   needs_exact_check.clear();
   for_each_column(*this, [](auto& v) { v.clear(); });
-  for (auto* v : {&dashpot_normal, &dashpot_shear, &dashpot_rolling}) v->clear();
+  drop_dashpots();
   breaks.clear();
   activated = 0;
 }

@@ -102,6 +102,9 @@ public:
   std::size_t remove_broken();
   void clear();
   std::int64_t broken_count(BondBreak type) const;
+
+private:
+  void drop_dashpots(); // until prepare_bond_dashpots fills them for the current bonds
 };
 
 } // namespace mhdem::contact
