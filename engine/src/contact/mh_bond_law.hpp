@@ -8,6 +8,8 @@
 #include <array>
 #include <cmath>
 
+#include <omp.h>
+
 #include "contact/bond_store.hpp"
 #include "contact/contact_parameters.hpp"
 #include "contact/pair_dashpots.hpp"
@@ -43,9 +45,8 @@ inline double strength_floor(double water_pressure, const MhBondParameters& mh,
                              double log10_min_rate) {
   const double q_star = material::peak_strength(water_pressure, mh);
   const double xi = material::rate_coefficient(water_pressure, mh.temperature, mh.rate);
-  double q = std::max(mh.rate.min_strength_fraction * q_star, 0.0);
-  if (xi >= 0.0) q = std::max(q, q_star + xi * log10_min_rate);
-  return q;
+  const double q = std::max(mh.rate.min_strength_fraction * q_star, 0.0);
+  return xi >= 0.0 ? std::max(q, q_star + xi * log10_min_rate) : q; // a select: vectorisable
 }
 
 // X(F) = S g(u), S = R_c + R_t, u = (F + R_t)/S, g(u) = u (-ln u)^0.59 (bond_resistance.hpp).
@@ -76,12 +77,14 @@ struct StrengthFloorScales {
   bool usable = false;
 };
 inline StrengthFloorScales strength_floor_scales(double q_floor, double n_phi) {
+  // Branch-free (grid mode evaluates it per bond in the vectorised pass): the values of an
+  // unusable floor are never read.
   StrengthFloorScales s;
-  if (!(q_floor > 0.0)) return s;
   s.tension_per_area = q_floor / n_phi;
   s.sum_per_area = q_floor + s.tension_per_area;
   s.inv_sum_per_area = 1.0 / s.sum_per_area;
-  s.usable = s.sum_per_area > 0.0 && s.inv_sum_per_area > 0.0 && s.inv_sum_per_area < 1e300;
+  s.usable = (q_floor > 0.0) & (s.sum_per_area > 0.0) & (s.inv_sum_per_area > 0.0) &
+             (s.inv_sum_per_area < 1e300);
   return s;
 }
 
@@ -136,13 +139,71 @@ struct BondForceArgs {
   double dt;
 };
 
+// Bonds per chunk of the force pass (see there): a few KiB of each column, so that the strength
+// bound reads the forces just written from L1.
+inline constexpr std::int64_t kBondChunk = 256;
+
+// mh with the rate coefficient's sign chosen (the same xi): GCC 12 does not vectorise a select
+// on a loop-invariant flag, which rate_coefficient's sign fix otherwise is in the loop below.
+inline MhBondParameters resolved_rate_sign(MhBondParameters mh) {
+  mh.rate = material::with_sign_fix_applied(mh.rate, mh.temperature);
+  return mh;
+}
+
+// What the strength bound of the force pass reads besides the bond store.
+struct ExactCheckArgs {
+  const MhBondParameters* mh;        // grid mode: for each bond's floor
+  const double* bond_water_pressure; // grid mode: per bond
+  StrengthFloorScales shared_scales; // lumped or dry mode: one floor for all bonds
+  const double* floor_table;
+  double log10_min_rate, n_phi, lz, inv_lz;
+  bool bound;
+};
+
+// The strength bound over bonds [begin, end), their forces written: flags in needs_exact_check
+// the bonds it cannot clear. Vectorised, in grid mode too (each bond's floor branch-free). Not
+// inlined into the force pass: there GCC 12 contracted the force loop's expressions into FMAs
+// differently in its vector body and its scalar remainder (BondPass.* caught it).
+template <bool PerBondFloor>
+[[gnu::noinline]] void flag_exact_checks(BondStore& b, std::int64_t begin, std::int64_t end,
+                                         const ExactCheckArgs& g) {
+  const double *const fn = b.normal_force.data(), *const fs = b.shear_force.data(),
+                      *const m = b.moment.data(), *const width = b.width.data(),
+                      *const inv_width = b.inv_width.data(),
+                      *const shear_factor = b.shear_factor.data(),
+                      *const rolling_factor = b.rolling_factor.data();
+  [[maybe_unused]] const double* const pressure = g.bond_water_pressure;
+  std::int32_t* const exact = b.needs_exact_check.data();
+  // A local copy (the stores below cannot change it), its rate sign chosen here so that the
+  // compiler sees sign_fix off.
+  const MhBondParameters mh = resolved_rate_sign(*g.mh);
+  const StrengthFloorScales shared = g.shared_scales;
+  const double* const table = g.floor_table;
+  const double lz = g.lz, inv_lz = g.inv_lz, log10_min_rate = g.log10_min_rate, n_phi = g.n_phi;
+  const bool bound = g.bound;
+#pragma omp simd
+  for (std::int64_t q = begin; q < end; ++q) {
+    bool cleared;
+    if constexpr (PerBondFloor)
+      cleared = bound & surely_intact(fn[q], fs[q], m[q], width[q] * lz, inv_width[q] * inv_lz,
+                                      strength_floor_scales(
+                                          strength_floor(pressure[q], mh, log10_min_rate), n_phi),
+                                      shear_factor[q], rolling_factor[q], table);
+    else
+      cleared = surely_intact(fn[q], fs[q], m[q], width[q] * lz, inv_width[q] * inv_lz, shared,
+                              shear_factor[q], rolling_factor[q], table);
+    exact[q] = !cleared;
+  }
+}
+
 // Writes each bond's force into its slots and flags in `broke` the bonds that break this step
-// (their force is already zero). Called inside a parallel region (orphaned omp for). Damping:
-// needs the dashpot columns prepared (prepare_bond_dashpots).
+// (their force is already zero). Called inside a parallel region (orphaned: ends with a barrier
+// and an omp for). Damping: needs the dashpot columns prepared (prepare_bond_dashpots).
 // Energy: also writes the dashpot parts into bonds->fn_damp, fs_damp, m_damp (sized by the
-// caller). Two passes: the first, vectorised, advances every bond's springs and writes its force
-// as if intact, flagging the bonds the strength bound cannot clear; the second evaluates the
-// exact strength (log10, log, pow) of the flagged ones only and zeroes the bonds that break.
+// caller). Two passes: the first, per chunk of each thread's share, advances the springs and
+// writes the forces as if intact (a vectorised loop), then flags the bonds the strength bound
+// cannot clear (flag_exact_checks); the second evaluates the exact strength (log10, log, pow)
+// of the flagged ones only and zeroes the bonds that break.
 template <bool Damping, bool Energy, bool PerBondFloor>
 void bond_forces_pass(const BondForceArgs& a) {
   const ParticleSet& p = *a.particles;
@@ -151,7 +212,7 @@ void bond_forces_pass(const BondForceArgs& a) {
   const double dt = a.dt, lz = law.thickness, inv_lz = 1.0 / lz;
   const std::int64_t n = static_cast<std::int64_t>(b.size());
   // Strength bound: one floor for all bonds when they share sigma_w (lumped or dry mode), else
-  // each bond's own (grid mode: the first pass is then not vectorised, for the calls).
+  // each bond's own (grid mode).
   const bool bound = law.strength_bound;
   const double log10_min_rate = std::log10(law.mh.rate.min_rate);
   const double n_phi = material::mohr_coulomb_n_phi(law.mh);
@@ -167,7 +228,7 @@ void bond_forces_pass(const BondForceArgs& a) {
                       *const radius = p.r.data();
   const std::int32_t *const bi = b.i.data(), *const bj = b.j.data();
   const double *const kn = b.kn.data(), *const ks = b.ks.data(), *const kr = b.kr.data(),
-                      *const width = b.width.data(), *const inv_width = b.inv_width.data(),
+                      *const width = b.width.data(),
                       *const mean_thickness = b.mean_thickness.data(),
                       *const shear_factor = b.shear_factor.data(),
                       *const rolling_factor = b.rolling_factor.data();
@@ -183,65 +244,67 @@ void bond_forces_pass(const BondForceArgs& a) {
   [[maybe_unused]] double *const fn_damp = b.fn_damp.data(), *const fs_damp = b.fs_damp.data(),
                                  *const m_damp = b.m_damp.data();
   BondBreak* const broke = b.broke.data();
-  std::int32_t* const exact = b.needs_exact_check.data();
-#pragma omp for simd schedule(simd : static)
-  for (std::int64_t q = 0; q < n; ++q) {
-    const std::int32_t i = bi[q], j = bj[q];
-    const double dx = x[j] - x[i], dy = y[j] - y[i];
-    const PairKinematics kin =
-        pair_kinematics(dx, dy, dx * dx + dy * dy, vx[i] - vx[j], vy[i] - vy[j], omega[i], omega[j],
-                        radius[i], radius[j]);
-    const double d = kin.d, nx = kin.nx, ny = kin.ny, tx = kin.tx, ty = kin.ty;
-    const double approach_rate = kin.approach_rate, slip_rate = kin.slip_rate;
-    const double rotation_rate = omega[i] - omega[j];
+  const std::int32_t* const exact = b.needs_exact_check.data();
+  const ExactCheckArgs checks{
+      &law.mh, a.bond_water_pressure, shared_scales, floor_table, log10_min_rate, n_phi, lz, inv_lz,
+      bound};
+  // Each thread's share in chunks, each through two vector loops: the springs and forces, then
+  // the strength bound on the forces just written (still in L1). As one loop the body needed
+  // more registers than AVX2 has, and in grid mode it was not vectorised at all
+  // (docs/performance.md, round 7).
+  const std::int64_t threads = omp_get_num_threads(), thread = omp_get_thread_num();
+  const std::int64_t share_begin = n * thread / threads, share_end = n * (thread + 1) / threads;
+  for (std::int64_t chunk = share_begin; chunk < share_end; chunk += kBondChunk) {
+    const std::int64_t chunk_end = std::min(share_end, chunk + kBondChunk);
+#pragma omp simd
+    for (std::int64_t q = chunk; q < chunk_end; ++q) {
+      const std::int32_t i = bi[q], j = bj[q];
+      const double dx = x[j] - x[i], dy = y[j] - y[i];
+      const PairKinematics kin =
+          pair_kinematics(dx, dy, dx * dx + dy * dy, vx[i] - vx[j], vy[i] - vy[j], omega[i],
+                          omega[j], radius[i], radius[j]);
+      const double d = kin.d, nx = kin.nx, ny = kin.ny, tx = kin.tx, ty = kin.ty;
+      const double approach_rate = kin.approach_rate, slip_rate = kin.slip_rate;
+      const double rotation_rate = omega[i] - omega[j];
 
-    const double un = normal_displacement[q] + approach_rate * dt;
-    normal_displacement[q] = un;
-    const double fn = kn[q] * un;
-    const double fs = shear_force[q] - ks[q] * slip_rate * dt;
-    shear_force[q] = fs;
-    const double m = moment_store[q] - kr[q] * rotation_rate * dt;
-    moment_store[q] = m;
+      const double un = normal_displacement[q] + approach_rate * dt;
+      normal_displacement[q] = un;
+      const double fn = kn[q] * un;
+      const double fs = shear_force[q] - ks[q] * slip_rate * dt;
+      shear_force[q] = fs;
+      const double m = moment_store[q] - kr[q] * rotation_rate * dt;
+      moment_store[q] = m;
 
-    const double t = mean_thickness[q];
-    normal_strain_rate[q] = std::abs(approach_rate) / t;
-    shear_strain_rate[q] = std::abs(slip_rate) / t;
-    bool cleared;
-    if constexpr (PerBondFloor)
-      cleared =
-          bound && surely_intact(
-                       fn, fs, m, width[q] * lz, inv_width[q] * inv_lz,
-                       strength_floor_scales(
-                           strength_floor(a.bond_water_pressure[q], law.mh, log10_min_rate), n_phi),
-                       shear_factor[q], rolling_factor[q], floor_table);
-    else
-      cleared = surely_intact(fn, fs, m, width[q] * lz, inv_width[q] * inv_lz, shared_scales,
-                              shear_factor[q], rolling_factor[q], floor_table);
-    exact[q] = !cleared;
-    normal_force[q] = fn;
-    double f_normal = fn, f_shear = fs, moment = m;
-    if constexpr (Damping) {
-      // While the disks overlap, the particle kernel carries the dashpots of this contact.
-      const bool apart = d >= radius[i] + radius[j];
-      // Each sum as the single-pass kernel wrote it (x += a * b), then a select: the same
-      // contraction into an FMA as before, so the vectorised pass stays bitwise identical.
-      const double fn_damped = f_normal + dashpot_normal[q] * approach_rate;
-      const double fs_damped = f_shear - dashpot_shear[q] * slip_rate;
-      const double m_damped = moment - dashpot_rolling[q] * rotation_rate;
-      f_normal = apart ? fn_damped : f_normal;
-      f_shear = apart ? fs_damped : f_shear;
-      moment = apart ? m_damped : moment;
+      const double t = mean_thickness[q];
+      normal_strain_rate[q] = std::abs(approach_rate) / t;
+      shear_strain_rate[q] = std::abs(slip_rate) / t;
+      normal_force[q] = fn;
+      double f_normal = fn, f_shear = fs, moment = m;
+      if constexpr (Damping) {
+        // While the disks overlap, the particle kernel carries the dashpots of this contact.
+        const bool apart = d >= radius[i] + radius[j];
+        // Each sum as the single-pass kernel wrote it (x += a * b), then a select: the same
+        // contraction into an FMA as before, so the vectorised pass stays bitwise identical.
+        const double fn_damped = f_normal + dashpot_normal[q] * approach_rate;
+        const double fs_damped = f_shear - dashpot_shear[q] * slip_rate;
+        const double m_damped = moment - dashpot_rolling[q] * rotation_rate;
+        f_normal = apart ? fn_damped : f_normal;
+        f_shear = apart ? fs_damped : f_shear;
+        moment = apart ? m_damped : moment;
+      }
+      if constexpr (Energy) {
+        fn_damp[q] = f_normal - fn;
+        fs_damp[q] = f_shear - fs;
+        m_damp[q] = moment - m;
+      }
+      load[q].fx = -f_normal * nx + f_shear * tx;
+      load[q].fy = -f_normal * ny + f_shear * ty;
+      load[q].torque[0] = radius[i] * f_shear + moment;
+      load[q].torque[1] = radius[j] * f_shear - moment;
     }
-    if constexpr (Energy) {
-      fn_damp[q] = f_normal - fn;
-      fs_damp[q] = f_shear - fs;
-      m_damp[q] = moment - m;
-    }
-    load[q].fx = -f_normal * nx + f_shear * tx;
-    load[q].fy = -f_normal * ny + f_shear * ty;
-    load[q].torque[0] = radius[i] * f_shear + moment;
-    load[q].torque[1] = radius[j] * f_shear - moment;
+    flag_exact_checks<PerBondFloor>(b, chunk, chunk_end, checks);
   }
+#pragma omp barrier
 #pragma omp for schedule(static)
   for (std::int64_t q = 0; q < n; ++q) {
     broke[q] = BondBreak::intact;

@@ -52,6 +52,14 @@ inline double rate_coefficient(double water_pressure, double temperature_k,
   return a * water_pressure * (temperature_k / c.t_star + c.b);
 }
 
+// c with the sign fix applied for temperature_k (a as rate_coefficient takes it, sign_fix off):
+// the same xi at that temperature, with no choice left for a loop over bonds to make.
+inline RateCoefficient with_sign_fix_applied(RateCoefficient c, double temperature_k) {
+  c.a = c.sign_fix && temperature_k > c.t_star ? std::abs(c.a) : c.a;
+  c.sign_fix = false;
+  return c;
+}
+
 // 1/s -> %/min: x 100 % x 60 s/min. Eq. 8 needs %/min so that q_max = q* at 1 %/min (errata 15).
 inline constexpr double percent_per_minute_per_inverse_second = 6000.0;
 inline constexpr double percent_per_minute(double rate_per_second) {

@@ -142,6 +142,24 @@ TEST(MhRateCoefficient, SignFixMakesStrengthRiseWithRateAboveTStarOnly) {
       near_rel(rate_coefficient(kWaterPressure, 268.0, c), 677655.67765567765568, kFormula));
 }
 
+TEST(MhRateCoefficient, SignFixAppliedAheadGivesTheSameXi) {
+  // The bond pass applies the sign fix once per step (with_sign_fix_applied) instead of per
+  // bond: the same a, so xi bit for bit, with and without the fix, above and below T*.
+  for (const bool fix : {false, true})
+    for (const double t : {268.0, 273.0, 274.0, 283.0}) {
+      RateCoefficient c;
+      c.sign_fix = fix;
+      const RateCoefficient applied = with_sign_fix_applied(c, t);
+      EXPECT_FALSE(applied.sign_fix);
+      EXPECT_EQ(rate_coefficient(kWaterPressure, t, applied),
+                rate_coefficient(kWaterPressure, t, c))
+          << "T " << t << " sign_fix " << fix;
+    }
+  RateCoefficient c;
+  c.sign_fix = true;
+  EXPECT_GT(rate_coefficient(kWaterPressure, 283.0, with_sign_fix_applied(c, 283.0)), 0.0);
+}
+
 // ---------------------------------------------------------------------------------- Eq. 8
 TEST(MhRateDependentStrength, TenTimesTheReferenceRateAddsXi) {
   // Issue 4: q_max(10 %/min) - q_max(1 %/min) = xi (Eq. 9) at 268, 274 and 283 K. The difference
