@@ -1,7 +1,5 @@
 # Configuration, paths and helpers shared by the rules.
 import itertools
-import subprocess
-import tempfile
 
 import yaml
 
@@ -107,28 +105,9 @@ ALL_RUNS = ([f"{RES}/specimen.h5"] + [f"{RES}/sand/consol_s{g}.h5" for g in SAND
             + [mhbs_cyclic(c, a) for c in CONDITIONS for a in AMPS])
 
 
-# --- engine capabilities: the schema-v2 recorders (/work/notes/schema_v2.md) -------------------
-def _engine_takes_recorders():
-    """True if this mhdem accepts outputs.record (probe with `mhdem check`)."""
-    if not os.path.exists(MHDEM):
-        return False
-    with tempfile.NamedTemporaryFile("w", suffix=".yaml", delete=False) as f:
-        f.write("name: probe\nparticles: {source: generate, count: 10}\n"
-                "walls: {x_min: 0, x_max: 0.1, y_min: 0, y_max: 0.2}\n"
-                "stages: [{name: s, end: {duration: 1.0e-3}}]\n"
-                "outputs: {record: [force_chains, fabric, apr, energy]}\n")
-    try:
-        r = subprocess.run([MHDEM, "check", f.name], capture_output=True, timeout=30)
-        return r.returncode == 0
-    except (OSError, subprocess.SubprocessError):
-        return False
-    finally:
-        os.unlink(f.name)
-
-
-RECORDERS = _engine_takes_recorders()
-REC_SAND = "--record force_chains,fabric,apr,energy" if RECORDERS else ""
-REC_MHBS = "--record force_chains,fabric,apr,bond_rates,saturation,energy" if RECORDERS else ""
+# --- recorders: what the figures read from the runs (docs/output-schema.md) -------------------
+REC_SAND = "--record force_chains,fabric,apr,energy"
+REC_MHBS = "--record force_chains,fabric,apr,bond_rates,saturation,energy"
 
 
 wildcard_constraints:

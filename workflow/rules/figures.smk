@@ -1,10 +1,9 @@
 # One rule per figure; each asks only for the runs it shows.
 BASE_SAND = mhbs_cyclic(BASE, "qsand")   # the base case (physics.md §7.4) at q_cyc,sand
-# Moments for the renderer: the named snapshots of schema v2, or (an engine without them) the
-# snapshot that ends the consolidation (= O) and the last one.
-AT_O = "O" if RECORDERS else "-2"
-AT_OABC = "O,A,B,C" if RECORDERS else "-2,-1"
-AT_OABCD = "O,A,B,C,D" if RECORDERS else "-2,-1"
+# Moments for the renderer: the named snapshots (docs/output-schema.md).
+AT_O = "O"
+AT_OABC = "O,A,B,C"
+AT_OABCD = "O,A,B,C,D"
 
 FIGURES = [f"{FIG}/{n}.png" for n in (
     "fig05_rate_dependency", "fig07_validation", "fig08_sample_grid", "fig09_sand_liquefaction",
