@@ -77,9 +77,12 @@ public:
     }
   };
   ConstantColumns constants;
-  // Per pair, per-step scratch of the vectorised force pass (sized with `constants`): 1 where the
-  // scalar pass must do the pair. int32: the pass's lane width.
+  // Per pair, per-step scratch of the vectorised force pass (sized with `constants`): what the
+  // scalar pass after it does for the pair: kStaleConstants the whole law (constants made for
+  // other radii), kKinkWork the energy kernels' kink work only, 0 nothing. int32: the pass's lane
+  // width.
   std::vector<std::int32_t> needs_scalar_pass;
+  static constexpr std::int32_t kStaleConstants = 1, kKinkWork = 2;
 
   // Per particle, the pairs that touch it (CSR): entries encode pair*2 + (0 for i side, 1 for j).
   std::vector<std::int32_t> pairs_of_particle_offset, pairs_of_particle;

@@ -219,7 +219,8 @@ inline void pair_force(const PairKernelView& v, std::int64_t q) {
 // The same law over pairs [begin, end) as one vectorisable loop (no branch: both sides of each
 // condition are computed and one selected), for pairs whose constants were made for their
 // radii; it flags the others in pairs->needs_scalar_pass, leaving their history untouched, for
-// pair_force, and returns whether there were any. Each expression is pair_force's, written so
+// pair_force (and, when Energy, the pairs whose kink work is not 0, for pair_kink_work), and
+// returns whether there were any. Each expression is pair_force's, written so
 // that it contracts into the same FMAs, so that results are bitwise the same
 // (docs/performance.md, rounds 3 and 4). Requires pairs->constants filled (and pairs->work sized
 // when Energy).
@@ -289,6 +290,7 @@ bool pair_forces_vector_pass(const PairKernelView& v, std::int64_t begin, std::i
       if constexpr (Rolling) moment -= c_cm[q] * (wi - wj);
     }
     const bool keep = !apart & !fresh; // for pair_force: history as it was
+    std::int32_t flag = keep ? ContactStore::kStaleConstants : 0;
     h_dmax[q] = apart ? 0.0 : keep ? dmax_old : dmax;
     h_fs[q] = apart ? 0.0 : keep ? fs_old : fs_spring;
     if constexpr (Rolling)
@@ -328,21 +330,50 @@ bool pair_forces_vector_pass(const PairKernelView& v, std::int64_t begin, std::i
       released += shear_work;
       if constexpr (Rolling) released = m_old != 0.0 ? released + rolling_work : released;
       const double slip_touching = shear_work + rolling_work;
-      const double approach_apart = ((pvx[i] - pvx[j]) * dx + (pvy[i] - pvy[j]) * dy) / kin.d;
-      const double kink = normal_kink_work(
-          overlap, apart ? approach_apart * dt : approach_rate * dt, dmax_old, kn, kun);
       const double hysteresis_touching = hysteresis_loss(dmax_old, overlap, kn, kun);
       w_fn_damp[q] = apart ? 0.0 : fn - fn_spring;
       w_fs_damp[q] = apart ? 0.0 : fs - fs_spring;
       w_m_damp[q] = apart ? 0.0 : moment - moment_spring;
       w_slip[q] = apart ? released : slip_touching;
       w_hysteresis[q] = apart ? 0.0 : hysteresis_touching;
-      w_kink[q] = apart ? (dmax_old > 0.0 ? kink : 0.0) : kink;
+      // The kink work is 0 unless the step straddles a kink of the normal law (~0.2 % of the
+      // touching pairs a step, docs/performance.md round 7): here only normal_kink_work's own
+      // test (an opening pair: one that touched), the work itself after the pass
+      // (pair_kink_work), which reads delta_max before the step from w_kink.
+      const double old_overlap = overlap - approach_rate * dt;
+      double dmax_copy = dmax_old;
+      const double f_old_touching = hysteretic_normal_force(old_overlap, dmax_copy, kn, kun);
+      const double f_old = old_overlap <= 0.0 ? 0.0 : f_old_touching;
+      const bool reloads = (old_overlap < dmax_old) & (overlap > dmax_old);
+      const bool kinks = apart ? dmax_old > 0.0 : ((f_old > 0.0) != (fn_spring > 0.0)) | reloads;
+      w_kink[q] = kinks ? dmax_old : 0.0;
+      flag = keep ? ContactStore::kStaleConstants : kinks ? ContactStore::kKinkWork : 0;
     }
-    scalar[q] = keep;
-    any_scalar |= keep;
+    scalar[q] = flag;
+    any_scalar |= flag;
   }
   return any_scalar != 0;
+}
+
+// The kink work of pair q flagged by the vector pass (ContactStore::kKinkWork), pair_force's
+// expressions for it (the same roundings); w_kink holds delta_max before the step.
+inline void pair_kink_work(const PairKernelView& v, std::int64_t q) {
+  const std::int32_t i = v.ci[q], j = v.cj[q];
+  const double dx = v.px[j] - v.px[i], dy = v.py[j] - v.py[i];
+  const double ri = v.pr[i], rj = v.pr[j];
+  const double rsum = ri + rj;
+  const double d2 = dx * dx + dy * dy;
+  double* const w_kink = v.c.work.kink.data();
+  const double dmax_old = w_kink[q];
+  if (d2 >= rsum * rsum) {
+    const double d = std::sqrt(d2);
+    const double approach = ((v.pvx[i] - v.pvx[j]) * dx + (v.pvy[i] - v.pvy[j]) * dy) / d;
+    w_kink[q] = normal_kink_work(rsum - d, approach * v.dt, dmax_old, v.kn, v.kun);
+    return;
+  }
+  const PairKinematics kin = pair_kinematics(dx, dy, d2, v.pvx[i] - v.pvx[j], v.pvy[i] - v.pvy[j],
+                                             v.pw[i], v.pw[j], ri, rj);
+  w_kink[q] = normal_kink_work(rsum - kin.d, kin.approach_rate * v.dt, dmax_old, v.kn, v.kun);
 }
 
 // The scalar law over all pairs. Orphaned omp for.
@@ -369,8 +400,12 @@ void pair_forces(const PairForceArgs& a) {
   const std::int64_t begin = n * thread / threads, end = n * (thread + 1) / threads;
   if (pair_forces_vector_pass<Rolling, Damping, Bonds, Energy>(v, begin, end)) {
     const std::int32_t* const scalar = v.c.needs_scalar_pass.data();
-    for (std::int64_t q = begin; q < end; ++q)
-      if (scalar[q]) pair_force<Rolling, Damping, Bonds, Energy>(v, q);
+    for (std::int64_t q = begin; q < end; ++q) {
+      if (scalar[q] == ContactStore::kStaleConstants)
+        pair_force<Rolling, Damping, Bonds, Energy>(v, q);
+      if constexpr (Energy)
+        if (scalar[q] == ContactStore::kKinkWork) pair_kink_work(v, q);
+    }
   }
 #pragma omp barrier
 }

@@ -52,7 +52,11 @@ inline double slip_work(double old, double trial, double clamped, double stiffne
 // along K_n stores K_n^2/K_un of the work, so (1 - K_n/K_un) K_n (d^2 - d_max^2)/2 is lost.
 inline double hysteresis_loss(double delta_max_before, double overlap, double kn, double kun) {
   if (overlap <= delta_max_before) return 0.0;
-  return 0.5 * kn * (1.0 - kn / kun) * (overlap * overlap - delta_max_before * delta_max_before);
+  // The difference of squares as one written-out FMA: left to the compiler, it is contracted
+  // one way or the other depending on the code around it (the vectorised pair pass and the
+  // scalar law then rounded it differently).
+  const double squares = std::fma(overlap, overlap, -(delta_max_before * delta_max_before));
+  return 0.5 * kn * (1.0 - kn / kun) * squares;
 }
 
 // Energy stored in a Walton–Braun spring at overlap delta whose largest overlap so far is

@@ -191,10 +191,14 @@ template <bool R, bool D, bool B, bool E> void expect_vector_pass_equals_scalar(
   }
   if constexpr (E) {
     const contact::ContactWork &wa = a.work, &wb = b.work;
-    for (auto m : {&contact::ContactWork::fn_damp, &contact::ContactWork::fs_damp,
-                   &contact::ContactWork::m_damp, &contact::ContactWork::slip,
-                   &contact::ContactWork::hysteresis, &contact::ContactWork::kink})
-      EXPECT_TRUE(same_bits(wa.*m, wb.*m));
+    const std::pair<std::vector<double> contact::ContactWork::*, const char*> terms[] = {
+        {&contact::ContactWork::fn_damp, "fn_damp"},
+        {&contact::ContactWork::fs_damp, "fs_damp"},
+        {&contact::ContactWork::m_damp, "m_damp"},
+        {&contact::ContactWork::slip, "slip"},
+        {&contact::ContactWork::hysteresis, "hysteresis"},
+        {&contact::ContactWork::kink, "kink"}};
+    for (const auto& [m, name] : terms) EXPECT_TRUE(same_bits(wa.*m, wb.*m)) << name;
     // Each term is exercised in the last step, not only zero.
     const auto nonzero = [](const std::vector<double>& w) {
       return std::count_if(w.begin(), w.end(), [](double x) { return x != 0.0; });
