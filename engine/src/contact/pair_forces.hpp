@@ -340,12 +340,12 @@ bool pair_forces_vector_pass(const PairKernelView& v, std::int64_t begin, std::i
       // touching pairs a step, docs/performance.md round 7): here only normal_kink_work's own
       // test (an opening pair: one that touched), the work itself after the pass
       // (pair_kink_work), which reads delta_max before the step from w_kink.
-      const double old_overlap = overlap - approach_rate * dt;
-      double dmax_copy = dmax_old;
-      const double f_old_touching = hysteretic_normal_force(old_overlap, dmax_copy, kn, kun);
-      const double f_old = old_overlap <= 0.0 ? 0.0 : f_old_touching;
-      const bool reloads = (old_overlap < dmax_old) & (overlap > dmax_old);
-      const bool kinks = apart ? dmax_old > 0.0 : ((f_old > 0.0) != (fn_spring > 0.0)) | reloads;
+      const double increment = approach_rate * dt, old_overlap = overlap - increment;
+      const bool kinks =
+          apart ? dmax_old > 0.0
+                : straddles_normal_kink(old_overlap, overlap,
+                                        normal_force_at(old_overlap, dmax_old, kn, kun),
+                                        normal_force_at(overlap, dmax_old, kn, kun), dmax_old);
       w_kink[q] = kinks ? dmax_old : 0.0;
       flag = keep ? ContactStore::kStaleConstants : kinks ? ContactStore::kKinkWork : 0;
     }

@@ -78,17 +78,29 @@ inline double hysteretic_normal_energy(double overlap, double delta_max, double 
 // the integrator takes from the disks (> 0, closing) or gives them (< 0, opening) beyond what
 // the spring stores and the hysteresis loses; 0 on a step that straddles no kink.
 // delta_max_before: the largest overlap before this step. Walls: kn = kun, delta_max 0.
+// The force of the normal law at overlap delta for a largest overlap delta_max_before (0 apart).
+inline double normal_force_at(double delta, double delta_max_before, double kn, double kun) {
+  double dmax = delta_max_before;
+  const double f = hysteretic_normal_force(delta, dmax, kn, kun);
+  return delta <= 0.0 ? 0.0 : f;
+}
+
+// Whether a step from overlap `old` (force f_old) to `overlap` (force f_new) straddles a kink of
+// the normal law: the force leaving or reaching zero, or a reload past delta_max_before.
+// normal_kink_work is 0 exactly when this is false (its own test); the vectorised pair pass
+// evaluates only this and leaves the work to a scalar pass over the pairs it holds for.
+inline bool straddles_normal_kink(double old, double overlap, double f_old, double f_new,
+                                  double delta_max_before) {
+  const bool reloads = (old < delta_max_before) & (overlap > delta_max_before);
+  return ((f_old > 0.0) != (f_new > 0.0)) | reloads;
+}
+
 inline double normal_kink_work(double overlap, double increment, double delta_max_before, double kn,
                                double kun) {
   const double old = overlap - increment;
-  const auto force = [&](double delta) {
-    if (delta <= 0.0) return 0.0;
-    double dmax = delta_max_before;
-    return hysteretic_normal_force(delta, dmax, kn, kun);
-  };
-  const double f_old = force(old), f_new = force(overlap);
-  const bool reloads = old < delta_max_before && overlap > delta_max_before;
-  if ((f_old > 0.0) == (f_new > 0.0) && !reloads) return 0.0;
+  const double f_old = normal_force_at(old, delta_max_before, kn, kun);
+  const double f_new = normal_force_at(overlap, delta_max_before, kn, kun);
+  if (!straddles_normal_kink(old, overlap, f_old, f_new, delta_max_before)) return 0.0;
   const double stored_change = hysteretic_normal_energy(overlap, delta_max_before, kn, kun) -
                                hysteretic_normal_energy(old, delta_max_before, kn, kun);
   const double lost = overlap > 0.0 ? hysteresis_loss(delta_max_before, overlap, kn, kun) : 0.0;

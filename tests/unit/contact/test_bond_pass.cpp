@@ -15,6 +15,7 @@
 #include "contact/mh_bond_law.hpp"
 #include "material/bond_geometry.hpp"
 #include "material/mh_modulus.hpp"
+#include "support/uniform_sequence.hpp"
 
 namespace mhdem::contact {
 namespace {
@@ -49,11 +50,7 @@ struct Scene {
     params.rolling_beta = 0.5;
     params.damping_ratio = 0.1;
     p.resize(2 * kBonds);
-    std::uint64_t s = 987654321;
-    auto uniform = [&s] { // LCG in [0, 1)
-      s = s * 6364136223846793005ULL + 1442695040888963407ULL;
-      return static_cast<double>(s >> 11) * 0x1.0p-53;
-    };
+    test::UniformSequence uniform(987654321);
     for (int k = 0; k < kBonds; ++k) {
       const double r = 3.0e-3 + 1.5e-3 * uniform();
       const double gap = (uniform() - 0.5) * 2e-5;

@@ -91,6 +91,12 @@ TEST(PairForces, ShearForceIsContinuousAcrossNeighbourRebuild) {
   for (std::size_t s = 0; s < plain.size(); ++s) EXPECT_EQ(plain[s], rebuilt[s]) << s;
 }
 
+// The per-pair work terms of the energy bookkeeping, with their names for messages.
+const std::pair<std::vector<double> contact::ContactWork::*, const char*> kWorkTerms[] = {
+    {&contact::ContactWork::fn_damp, "fn_damp"},       {&contact::ContactWork::fs_damp, "fs_damp"},
+    {&contact::ContactWork::m_damp, "m_damp"},         {&contact::ContactWork::slip, "slip"},
+    {&contact::ContactWork::hysteresis, "hysteresis"}, {&contact::ContactWork::kink, "kink"}};
+
 // A jittered lattice of 120 disks of random radii: about half of the 400-odd neighbour pairs
 // overlap, the others are apart; random velocities and spins; every third pair's bond broken.
 struct JitteredPacking {
@@ -130,11 +136,27 @@ struct JitteredPacking {
     k.damping_ratio = 0.2;
     if (constants) contact::prepare_pair_constants(p, c, k);
   }
+  // With the energy bookkeeping: each pair's work terms summed over the steps (the released
+  // energy and the kinks occur on a few steps only, seldom the last one).
+  contact::ContactWork work_sum;
   // Moves the disks a step (the kernel reads positions and velocities only) between kernel calls.
   template <bool R, bool D, bool B, bool E> void steps(int n, double dt) {
-    if constexpr (E) c.work.resize(c.size());
+    if constexpr (E) {
+      c.work.resize(c.size());
+      work_sum.resize(c.size());
+    }
     for (int s = 0; s < n; ++s) {
+      // The disks turn back at a quarter and at half the steps: contacts unload, then load
+      // again past their largest overlap (the reload kink of the normal law).
+      if (s == n / 4 || s == n / 2)
+        for (std::size_t a = 0; a < p.size(); ++a) {
+          p.vx[a] = -p.vx[a];
+          p.vy[a] = -p.vy[a];
+        }
       contact::pair_forces<R, D, B, E>({&p, &c, &k, dt});
+      if constexpr (E)
+        for (auto m : kWorkTerms)
+          for (std::size_t q = 0; q < c.size(); ++q) (work_sum.*m.first)[q] += (c.work.*m.first)[q];
       for (std::size_t a = 0; a < p.size(); ++a) {
         p.x[a] += p.vx[a] * dt;
         p.y[a] += p.vy[a] * dt;
@@ -191,20 +213,19 @@ template <bool R, bool D, bool B, bool E> void expect_vector_pass_equals_scalar(
   }
   if constexpr (E) {
     const contact::ContactWork &wa = a.work, &wb = b.work;
-    const std::pair<std::vector<double> contact::ContactWork::*, const char*> terms[] = {
-        {&contact::ContactWork::fn_damp, "fn_damp"},
-        {&contact::ContactWork::fs_damp, "fs_damp"},
-        {&contact::ContactWork::m_damp, "m_damp"},
-        {&contact::ContactWork::slip, "slip"},
-        {&contact::ContactWork::hysteresis, "hysteresis"},
-        {&contact::ContactWork::kink, "kink"}};
-    for (const auto& [m, name] : terms) EXPECT_TRUE(same_bits(wa.*m, wb.*m)) << name;
+    for (const auto& [m, name] : kWorkTerms) {
+      EXPECT_TRUE(same_bits(wa.*m, wb.*m)) << name << ", last step";
+      EXPECT_TRUE(same_bits(vec.work_sum.*m, scalar.work_sum.*m)) << name << ", every step";
+    }
     // Each term is exercised in the last step, not only zero.
     const auto nonzero = [](const std::vector<double>& w) {
       return std::count_if(w.begin(), w.end(), [](double x) { return x != 0.0; });
     };
     EXPECT_GT(nonzero(wa.slip), 10);
     EXPECT_GT(nonzero(wa.hysteresis), 10);
+    // Contacts close, open or reload across a kink of the normal law on some steps (10 pairs of
+    // this packing do): the every-step comparison of the kink work is not of zeros only.
+    EXPECT_GE(nonzero(vec.work_sum.kink), 5);
     if constexpr (D) {
       EXPECT_GT(nonzero(wa.fn_damp), 50);
       EXPECT_GT(nonzero(wa.fs_damp), 10);

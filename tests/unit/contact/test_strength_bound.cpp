@@ -13,6 +13,7 @@
 #include "contact/mh_bond_law.hpp"
 #include "material/bond_geometry.hpp"
 #include "material/mh_modulus.hpp"
+#include "support/uniform_sequence.hpp"
 
 namespace mhdem::contact {
 namespace {
@@ -44,11 +45,7 @@ struct Bonds {
     vx.assign(2 * kPairs, 0.0);
     vy.assign(2 * kPairs, 0.0);
     w.assign(2 * kPairs, 0.0);
-    std::uint64_t s = 12345;
-    auto uniform = [&s] { // LCG in [0, 1)
-      s = s * 6364136223846793005ULL + 1442695040888963407ULL;
-      return static_cast<double>(s >> 11) * 0x1.0p-53;
-    };
+    test::UniformSequence uniform(12345);
     for (int k = 0; k < kPairs; ++k) {
       const double r = 3.0e-3 + 1.5e-3 * uniform();
       const double gap = (uniform() - 0.5) * 2e-5; // overlapping and apart
