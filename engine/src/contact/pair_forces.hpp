@@ -337,9 +337,9 @@ bool pair_forces_vector_pass(const PairKernelView& v, std::int64_t begin, std::i
       w_slip[q] = apart ? released : slip_touching;
       w_hysteresis[q] = apart ? 0.0 : hysteresis_touching;
       // The kink work is 0 unless the step straddles a kink of the normal law (~0.2 % of the
-      // touching pairs a step, docs/performance.md round 7): here only normal_kink_work's own
-      // test (an opening pair: one that touched), the work itself after the pass
-      // (pair_kink_work), which reads delta_max before the step from w_kink.
+      // touching pairs a step, docs/performance.md round 7). Here only whether it does
+      // (normal_kink_work's own test; an opening pair: whether it touched); the work itself after
+      // the pass (pair_kink_work), which reads delta_max before the step from w_kink.
       const double increment = approach_rate * dt, old_overlap = overlap - increment;
       const bool kinks =
           apart ? dmax_old > 0.0

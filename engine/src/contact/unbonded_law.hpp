@@ -69,15 +69,6 @@ inline double hysteretic_normal_energy(double overlap, double delta_max, double 
   return 0.5 * kun * stretch * stretch;
 }
 
-// Velocity Verlet applies a contact force only at the step ends, so over a step from overlap
-// delta_old = overlap - increment to `overlap` it does the trapezoid work
-// (F(delta_old) + F(overlap)) increment / 2 on the normal spring. On a linear branch of the
-// law that is exactly the stored-energy change plus hysteresis_loss. Over a step that
-// straddles a kink (the force leaving or reaching zero at delta = 0 or delta_0: the contact
-// closing or opening; reloading past delta_max) it is not: returns the difference, the energy
-// the integrator takes from the disks (> 0, closing) or gives them (< 0, opening) beyond what
-// the spring stores and the hysteresis loses; 0 on a step that straddles no kink.
-// delta_max_before: the largest overlap before this step. Walls: kn = kun, delta_max 0.
 // The force of the normal law at overlap delta for a largest overlap delta_max_before (0 apart).
 inline double normal_force_at(double delta, double delta_max_before, double kn, double kun) {
   double dmax = delta_max_before;
@@ -95,6 +86,15 @@ inline bool straddles_normal_kink(double old, double overlap, double f_old, doub
   return ((f_old > 0.0) != (f_new > 0.0)) | reloads;
 }
 
+// Velocity Verlet applies a contact force only at the step ends, so over a step from overlap
+// delta_old = overlap - increment to `overlap` it does the trapezoid work
+// (F(delta_old) + F(overlap)) increment / 2 on the normal spring. On a linear branch of the
+// law that is exactly the stored-energy change plus hysteresis_loss. Over a step that
+// straddles a kink (the force leaving or reaching zero at delta = 0 or delta_0: the contact
+// closing or opening; reloading past delta_max) it is not: returns the difference, the energy
+// the integrator takes from the disks (> 0, closing) or gives them (< 0, opening) beyond what
+// the spring stores and the hysteresis loses; 0 on a step that straddles no kink.
+// delta_max_before: the largest overlap before this step. Walls: kn = kun, delta_max 0.
 inline double normal_kink_work(double overlap, double increment, double delta_max_before, double kn,
                                double kun) {
   const double old = overlap - increment;
