@@ -146,8 +146,9 @@ struct JitteredPacking {
       work_sum.resize(c.size());
     }
     for (int s = 0; s < n; ++s) {
-      // The disks turn back at a quarter and at half the steps: contacts unload, then load
-      // again past their largest overlap (the reload kink of the normal law).
+      // The disks turn back at a quarter and at half the steps: contacts unload and load again.
+      // (Their reloads past the largest overlap do no kink work to the bit here: the reload case
+      // of the kink flags is checked by the 6000-disk comparison, docs/performance.md round 7.)
       if (s == n / 4 || s == n / 2)
         for (std::size_t a = 0; a < p.size(); ++a) {
           p.vx[a] = -p.vx[a];
@@ -223,8 +224,9 @@ template <bool R, bool D, bool B, bool E> void expect_vector_pass_equals_scalar(
     };
     EXPECT_GT(nonzero(wa.slip), 10);
     EXPECT_GT(nonzero(wa.hysteresis), 10);
-    // Contacts close, open or reload across a kink of the normal law on some steps (10 pairs of
-    // this packing do): the every-step comparison of the kink work is not of zeros only.
+    // Contacts close across a kink of the normal law on some steps (5 or 6 pairs of this
+    // packing, by instantiation): the every-step comparison of the kink work is not of zeros
+    // only. The bound sits at that count; a change of the packing must keep some closings.
     EXPECT_GE(nonzero(vec.work_sum.kink), 5);
     if constexpr (D) {
       EXPECT_GT(nonzero(wa.fn_damp), 50);
