@@ -44,18 +44,22 @@ inline double mohr_coulomb_n_phi(const MhBondParameters& mh) {
                                                              : mh.paper_strength.a1);
 }
 
-// Eq. 9, xi [Pa per decade of strain rate] = a sigma_w (T_K/T* + b). With sign_fix, a = +|a| above
-// T* so that strength rises with rate at 283 K as the paper's text says (errata 16).
+// Eq. 9's a at temperature_k. With sign_fix, a = +|a| above T* so that strength rises with rate
+// at 283 K as the paper's text says (errata 16).
+inline double rate_slope(const RateCoefficient& c, double temperature_k) {
+  return c.sign_fix && temperature_k > c.t_star ? std::abs(c.a) : c.a;
+}
+
+// Eq. 9, xi [Pa per decade of strain rate] = a sigma_w (T_K/T* + b).
 inline double rate_coefficient(double water_pressure, double temperature_k,
                                const RateCoefficient& c) {
-  const double a = c.sign_fix && temperature_k > c.t_star ? std::abs(c.a) : c.a;
-  return a * water_pressure * (temperature_k / c.t_star + c.b);
+  return rate_slope(c, temperature_k) * water_pressure * (temperature_k / c.t_star + c.b);
 }
 
 // c with the sign fix applied for temperature_k (a as rate_coefficient takes it, sign_fix off):
 // the same xi at that temperature, with no choice left for a loop over bonds to make.
 inline RateCoefficient with_sign_fix_applied(RateCoefficient c, double temperature_k) {
-  c.a = c.sign_fix && temperature_k > c.t_star ? std::abs(c.a) : c.a;
+  c.a = rate_slope(c, temperature_k);
   c.sign_fix = false;
   return c;
 }

@@ -147,8 +147,8 @@ struct JitteredPacking {
     }
     for (int s = 0; s < n; ++s) {
       // The disks turn back at a quarter and at half the steps: contacts unload and load again.
-      // (Their reloads past the largest overlap do no kink work to the bit here: the reload case
-      // of the kink flags is checked by the 6000-disk comparison, docs/performance.md round 7.)
+      // (Their reloads past the largest overlap do no kink work to the bit here: the reload and
+      // opening cases of the kink flags are VectorisedPassGivesTheKinkWorkOf...'s.)
       if (s == n / 4 || s == n / 2)
         for (std::size_t a = 0; a < p.size(); ++a) {
           p.vx[a] = -p.vx[a];
@@ -248,6 +248,99 @@ template <bool E> void expect_every_instantiation_equals_scalar() {
     expect_vector_pass_equals_scalar<true, true, false, E>(stale);
     expect_vector_pass_equals_scalar<true, true, true, E>(stale);
   }
+}
+
+// Twelve separate pairs, each driven head-on through a prescribed overlap history that crosses
+// every kink of the normal law inside a step (never at a step end): it closes, loads, unloads,
+// reloads past its largest overlap and opens while its force is still positive. Pair m's history
+// is the same scaled by 1 + 0.07 m, so the twelve lanes cross their kinks at different fractions
+// of a step.
+struct KinkedPairs {
+  static constexpr int kPairs = 12;
+  static constexpr double kDt = 1e-6;
+  ParticleSet p;
+  contact::ContactStore c;
+  contact::ContactParameters k;
+  explicit KinkedPairs(bool constants) {
+    p.resize(2 * kPairs);
+    std::vector<std::int32_t> is, js;
+    for (int m = 0; m < kPairs; ++m) {
+      const int a = 2 * m, b = a + 1;
+      p.r[a] = 1e-3 * (1.0 + 0.01 * m);
+      p.r[b] = 0.8e-3;
+      p.x[a] = 0.02 * m;
+      p.x[b] = p.x[a] + p.r[a] + p.r[b] - overlap(m, 0);
+      p.set_mass_properties(a, 2650.0, 1.0);
+      p.set_mass_properties(b, 2650.0, 1.0);
+      is.push_back(a);
+      js.push_back(b);
+    }
+    c.rebuild(is, js, p.size());
+    for (std::size_t q = 0; q < c.size(); ++q) c.history.bond_broken[q] = 1;
+    k.kn = 6e8;
+    k.kun = 6e8 / 0.95; // delta_0 = 0.05 delta_max: the force is positive down to 5 % of it
+    k.ks = 4e8;
+    k.friction = 0.5;
+    k.bond_friction = 0.3;
+    k.rolling_beta = 0.5;
+    k.damping_ratio = 0.2;
+    if (constants) contact::prepare_pair_constants(p, c, k);
+  }
+  // Knots of the overlap [m] at steps 0, 10, 20, 30, 35 (linear between): apart; closing in
+  // step 2 up to delta_max 2e-6; unloading to 1.05e-6; reloading, past 2e-6 in step 25 (1.85 ->
+  // 2.05) up to 3.05e-6; opening in step 35 from 0.29e-6 (above delta_0 = 0.15e-6) to -0.4e-6.
+  static double overlap(int m, int step) {
+    static constexpr double at[] = {-0.35e-6, 2e-6, 1.05e-6, 3.05e-6, -0.4e-6};
+    static constexpr int knot[] = {0, 10, 20, 30, 35};
+    int i = 0;
+    while (i < 3 && step > knot[i + 1]) ++i;
+    const double t = double(step - knot[i]) / (knot[i + 1] - knot[i]);
+    return (1.0 + 0.07 * m) * (at[i] + t * (at[i + 1] - at[i]));
+  }
+  static constexpr int kSteps = 35;
+  std::vector<std::vector<double>> kink_by_step; // [step][pair]
+  // Each step moves disk b to its next overlap at the velocity that does so (the pass takes the
+  // step's overlap increment from the velocities), then evaluates the pass.
+  template <bool R, bool D, bool B> void run() {
+    c.work.resize(c.size());
+    for (int s = 1; s <= kSteps; ++s) {
+      for (int m = 0; m < kPairs; ++m) {
+        const int b = 2 * m + 1;
+        p.vx[b] = -(overlap(m, s) - overlap(m, s - 1)) / kDt;
+        p.x[b] += p.vx[b] * kDt;
+      }
+      contact::pair_forces<R, D, B, true>({&p, &c, &k, kDt});
+      kink_by_step.push_back(c.work.kink);
+    }
+  }
+};
+
+template <bool R, bool D, bool B> void expect_every_kink_in_the_vector_pass() {
+  KinkedPairs vec(true), scalar(false);
+  vec.run<R, D, B>();
+  scalar.run<R, D, B>();
+  for (int s = 0; s < KinkedPairs::kSteps; ++s)
+    EXPECT_TRUE(same_bits(vec.kink_by_step[s], scalar.kink_by_step[s])) << "step " << s + 1;
+  // Each kind of kink does work in every pair (the comparison above is not of zeros): the kink
+  // work of a step is 0 to the bit unless the step straddles one.
+  const auto kink_in = [&](int m, int first, int last) {
+    bool any = false;
+    for (int s = first; s <= last; ++s) any |= vec.kink_by_step[s - 1][m] != 0.0;
+    return any;
+  };
+  for (int m = 0; m < KinkedPairs::kPairs; ++m) {
+    EXPECT_TRUE(kink_in(m, 1, 10)) << "closing, pair " << m;
+    EXPECT_FALSE(kink_in(m, 11, 20)) << "unloading, pair " << m;
+    EXPECT_TRUE(kink_in(m, 21, 30)) << "reloading past delta_max, pair " << m;
+    EXPECT_TRUE(kink_in(m, 31, 35)) << "opening, pair " << m;
+  }
+}
+
+TEST(PairForces, VectorisedPassGivesTheKinkWorkOfClosingReloadingAndOpening) {
+  expect_every_kink_in_the_vector_pass<false, false, false>();
+  expect_every_kink_in_the_vector_pass<false, true, true>();
+  expect_every_kink_in_the_vector_pass<true, false, true>();
+  expect_every_kink_in_the_vector_pass<true, true, false>();
 }
 
 TEST(PairForces, VectorisedPassIsBitwiseTheScalarLaw) {
