@@ -10,6 +10,10 @@ series_every: {preparation: 2000, monotonic: 500, cyclic: 200}
 max_steps: {preparation: 200000000, shear: 2000000000}
 cycles_used_from: 2
 threads: 1
+# Runs started as soon as their inputs exist (scripts/reproduce passes them to snakemake
+# --prioritize): the longest one (47 min on one core, docs/reproduction.md) would otherwise be
+# picked among the ready jobs at random and could start last, leaving one core idle at the end.
+prioritize: [mhbs/cyc_T283_S25_s0.1_qmhbs.h5]
 render_width: 1600
 validation: {settling_reynolds: [0.1, 10, 500], terzaghi_seed: 7}
 resources: {mem_mb: 4000, runtime_min: 600}

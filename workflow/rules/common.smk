@@ -105,6 +105,12 @@ ALL_RUNS = ([f"{RES}/specimen.h5"] + [f"{RES}/sand/consol_s{g}.h5" for g in SAND
             + [mhbs_cyclic(c, a) for c in CONDITIONS for a in AMPS])
 
 
+for _k, _run in enumerate(SET["prioritize"]):
+    if f"{RES}/{_run}" not in ALL_RUNS:
+        raise ValueError(f"{_profile_path}: prioritize[{_k}]: expected a run of this profile "
+                         f"(a path under {RES}/, e.g. {ALL_RUNS[-1][len(RES) + 1:]}), got {_run!r}")
+
+
 # --- recorders: what the figures read from the runs (docs/output-schema.md) -------------------
 REC_SAND = "--record force_chains,fabric,apr,energy"
 REC_MHBS = "--record force_chains,fabric,apr,bond_rates,saturation,energy"

@@ -16,7 +16,7 @@ properties:
   settings:
     type: object
     required: [name, particles, seed, time_scale, cycles, monotonic_max_strain, series_every,
-               max_steps, cycles_used_from, threads, render_width, validation, resources,
+               max_steps, cycles_used_from, threads, prioritize, render_width, validation, resources,
                accuracy]
     additionalProperties: false
     properties:
@@ -56,6 +56,10 @@ properties:
           shear: {type: integer, minimum: 1}
       cycles_used_from: {type: integer, minimum: 1}
       threads: {type: integer, minimum: 1}
+      prioritize:
+        type: array
+        items: {type: string, pattern: "^[A-Za-z0-9_./-]+[.]h5$"}
+        uniqueItems: true
       render_width: {type: integer, minimum: 64, maximum: 16384}
       validation:
         type: object
