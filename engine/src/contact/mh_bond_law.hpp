@@ -196,14 +196,48 @@ template <bool PerBondFloor>
   }
 }
 
+// The exact strength (log10, log, pow) of the bonds [begin, end) that flag_exact_checks flagged:
+// zeroes the force of those that break and says how in `broke` (intact for every other bond).
+// Each bond's outcome depends on its own columns only, so it is evaluated right after its chunk
+// (still in L1), on the thread that wrote it. Not inlined, as flag_exact_checks.
+template <bool Energy, bool PerBondFloor>
+[[gnu::noinline]] void break_flagged_bonds(const BondForceArgs& a, std::int64_t begin,
+                                           std::int64_t end) {
+  BondStore& b = *a.bonds;
+  const BondStrengthLaw& law = *a.law;
+  for (std::int64_t q = begin; q < end; ++q) {
+    b.broke[q] = BondBreak::intact;
+    if (!b.needs_exact_check[q]) continue;
+    const double sigma_w = PerBondFloor ? a.bond_water_pressure[q] : a.water_pressure;
+    const double normal_rate = b.normal_strain_rate[q], shear_rate = b.shear_strain_rate[q];
+    double rate = law.macroscopic_rate;
+    if (law.reference_rate)
+      rate = 1.0;
+    else if (law.mh.rate_measure == RateMeasure::bond_normal)
+      rate = normal_rate * law.rate_to_percent_per_min;
+    else if (law.mh.rate_measure == RateMeasure::bond_equivalent)
+      rate = std::hypot(normal_rate, shear_rate) * law.rate_to_percent_per_min;
+    const material::BondNormalStrength r = material::bond_normal_strength(
+        b.width[q], law.thickness, material::bond_strength_limits(sigma_w, rate, law.mh));
+    const double fn = b.normal_force[q], fs = b.shear_force[q], m = b.moment[q];
+    const double xf = material::envelope_factor(fn, r.tension, r.compression);
+    const BondBreak failure = material::classify_bond_failure(
+        fn, fs, m, r.tension, r.compression, b.shear_factor[q] * xf, b.rolling_factor[q] * xf);
+    if (failure == BondBreak::intact) continue;
+    b.broke[q] = failure;
+    b.normal_force[q] = 0.0;
+    b.load[q] = PairLoad{};
+    if constexpr (Energy) b.fn_damp[q] = b.fs_damp[q] = b.m_damp[q] = 0.0;
+  }
+}
+
 // Writes each bond's force into its slots and flags in `broke` the bonds that break this step
-// (their force is already zero). Called inside a parallel region (orphaned: ends with a barrier
-// and an omp for). Damping: needs the dashpot columns prepared (prepare_bond_dashpots).
+// (their force is already zero). Called inside a parallel region (orphaned: ends with a
+// barrier). Damping: needs the dashpot columns prepared (prepare_bond_dashpots).
 // Energy: also writes the dashpot parts into bonds->fn_damp, fs_damp, m_damp (sized by the
-// caller). Two passes: the first, per chunk of each thread's share, advances the springs and
-// writes the forces as if intact (a vectorised loop), then flags the bonds the strength bound
-// cannot clear (flag_exact_checks); the second evaluates the exact strength (log10, log, pow)
-// of the flagged ones only and zeroes the bonds that break.
+// caller). Per chunk of each thread's share: the springs advanced and the forces written as if
+// intact (a vectorised loop), the bonds the strength bound cannot clear flagged
+// (flag_exact_checks), and those alone given the exact strength (break_flagged_bonds).
 template <bool Damping, bool Energy, bool PerBondFloor>
 void bond_forces_pass(const BondForceArgs& a) {
   const ParticleSet& p = *a.particles;
@@ -228,10 +262,7 @@ void bond_forces_pass(const BondForceArgs& a) {
                       *const radius = p.r.data();
   const std::int32_t *const bi = b.i.data(), *const bj = b.j.data();
   const double *const kn = b.kn.data(), *const ks = b.ks.data(), *const kr = b.kr.data(),
-                      *const width = b.width.data(),
-                      *const mean_thickness = b.mean_thickness.data(),
-                      *const shear_factor = b.shear_factor.data(),
-                      *const rolling_factor = b.rolling_factor.data();
+                      *const mean_thickness = b.mean_thickness.data();
   [[maybe_unused]] const double *const dashpot_normal = b.dashpot_normal.data(),
                                        *const dashpot_shear = b.dashpot_shear.data(),
                                        *const dashpot_rolling = b.dashpot_rolling.data();
@@ -243,13 +274,12 @@ void bond_forces_pass(const BondForceArgs& a) {
   PairLoad* const load = b.load.data();
   [[maybe_unused]] double *const fn_damp = b.fn_damp.data(), *const fs_damp = b.fs_damp.data(),
                                  *const m_damp = b.m_damp.data();
-  BondBreak* const broke = b.broke.data();
-  const std::int32_t* const exact = b.needs_exact_check.data();
   const ExactCheckArgs checks{
       &law.mh, a.bond_water_pressure, shared_scales, floor_table, log10_min_rate, n_phi, lz, inv_lz,
       bound};
   // Each thread's share in chunks, each through two vector loops: the springs and forces, then
-  // the strength bound on the forces just written (still in L1). As one loop the body needed
+  // the strength bound on the forces just written (still in L1); then the exact strength of the
+  // bonds the bound did not clear (a few a step). As one loop the body needed
   // more registers than AVX2 has, and in grid mode it was not vectorised at all
   // (docs/performance.md, round 7).
   const std::int64_t threads = omp_get_num_threads(), thread = omp_get_thread_num();
@@ -259,13 +289,16 @@ void bond_forces_pass(const BondForceArgs& a) {
 #pragma omp simd
     for (std::int64_t q = chunk; q < chunk_end; ++q) {
       const std::int32_t i = bi[q], j = bj[q];
+      // Each particle value read once, into a local: the stores below through double* may alias
+      // the particle arrays for all the compiler knows, so every later radius[i] was a gather
+      // again (4 of the loop's 16 gathers, docs/performance.md round 8).
+      const double ri = radius[i], rj = radius[j], wi = omega[i], wj = omega[j];
       const double dx = x[j] - x[i], dy = y[j] - y[i];
       const PairKinematics kin =
-          pair_kinematics(dx, dy, dx * dx + dy * dy, vx[i] - vx[j], vy[i] - vy[j], omega[i],
-                          omega[j], radius[i], radius[j]);
+          pair_kinematics(dx, dy, dx * dx + dy * dy, vx[i] - vx[j], vy[i] - vy[j], wi, wj, ri, rj);
       const double d = kin.d, nx = kin.nx, ny = kin.ny, tx = kin.tx, ty = kin.ty;
       const double approach_rate = kin.approach_rate, slip_rate = kin.slip_rate;
-      const double rotation_rate = omega[i] - omega[j];
+      const double rotation_rate = wi - wj;
 
       const double un = normal_displacement[q] + approach_rate * dt;
       normal_displacement[q] = un;
@@ -282,7 +315,7 @@ void bond_forces_pass(const BondForceArgs& a) {
       double f_normal = fn, f_shear = fs, moment = m;
       if constexpr (Damping) {
         // While the disks overlap, the particle kernel carries the dashpots of this contact.
-        const bool apart = d >= radius[i] + radius[j];
+        const bool apart = d >= ri + rj;
         // Each sum as the single-pass kernel wrote it (x += a * b), then a select: the same
         // contraction into an FMA as before, so the vectorised pass stays bitwise identical.
         const double fn_damped = f_normal + dashpot_normal[q] * approach_rate;
@@ -299,37 +332,13 @@ void bond_forces_pass(const BondForceArgs& a) {
       }
       load[q].fx = -f_normal * nx + f_shear * tx;
       load[q].fy = -f_normal * ny + f_shear * ty;
-      load[q].torque[0] = radius[i] * f_shear + moment;
-      load[q].torque[1] = radius[j] * f_shear - moment;
+      load[q].torque[0] = ri * f_shear + moment;
+      load[q].torque[1] = rj * f_shear - moment;
     }
     flag_exact_checks<PerBondFloor>(b, chunk, chunk_end, checks);
+    break_flagged_bonds<Energy, PerBondFloor>(a, chunk, chunk_end);
   }
 #pragma omp barrier
-#pragma omp for schedule(static)
-  for (std::int64_t q = 0; q < n; ++q) {
-    broke[q] = BondBreak::intact;
-    if (!exact[q]) continue;
-    const double sigma_w = PerBondFloor ? a.bond_water_pressure[q] : a.water_pressure;
-    const double normal_rate = normal_strain_rate[q], shear_rate = shear_strain_rate[q];
-    double rate = law.macroscopic_rate;
-    if (law.reference_rate)
-      rate = 1.0;
-    else if (law.mh.rate_measure == RateMeasure::bond_normal)
-      rate = normal_rate * law.rate_to_percent_per_min;
-    else if (law.mh.rate_measure == RateMeasure::bond_equivalent)
-      rate = std::hypot(normal_rate, shear_rate) * law.rate_to_percent_per_min;
-    const material::BondNormalStrength r = material::bond_normal_strength(
-        width[q], lz, material::bond_strength_limits(sigma_w, rate, law.mh));
-    const double fn = normal_force[q], fs = shear_force[q], m = moment_store[q];
-    const double xf = material::envelope_factor(fn, r.tension, r.compression);
-    const BondBreak failure = material::classify_bond_failure(
-        fn, fs, m, r.tension, r.compression, shear_factor[q] * xf, rolling_factor[q] * xf);
-    if (failure == BondBreak::intact) continue;
-    broke[q] = failure;
-    normal_force[q] = 0.0;
-    load[q] = PairLoad{};
-    if constexpr (Energy) fn_damp[q] = fs_damp[q] = m_damp[q] = 0.0;
-  }
 }
 
 template <bool Damping, bool Energy = false> void bond_forces(const BondForceArgs& a) {
