@@ -27,9 +27,11 @@ double disks_area(const std::vector<double>& radii) {
 
 // Relaxes a stack of layers under a top wall that is driven down to `target_top`. The run's lap
 // timer goes with the stack, so that generation steps are attributed like any other.
+// `progress(layer_steps, f)`: f the share of this layer done (0.9 for its compaction by
+// the wall's travel, then 0.1 for the relaxation).
 InitialParticles compact(const Scene& base, const Stage& st, const InitialParticles& disks,
                          const Box& box, double target_top, std::int64_t& steps,
-                         StepTimings& timings) {
+                         StepTimings& timings, const UcmProgress& progress) {
   Scene scene = base;
   scene.box = box;
   // The specimen is built dry and unbonded: pore fluid and bonds enter at later stages.
@@ -43,12 +45,17 @@ InitialParticles compact(const Scene& base, const Stage& st, const InitialPartic
   sim.walls.velocity[kTop] = -st.ucm.compaction_speed;
   const std::int64_t budget = st.max_steps;
   std::int64_t n = 0;
+  const double start_top = sim.walls.position[kTop];
   while (sim.walls.position[kTop] > target_top) {
     if (++n > budget) throw RunError("stage '" + st.name + "': UCM compaction exceeded max_steps");
     const double next = sim.walls.position[kTop] - st.ucm.compaction_speed * sim.time_step();
     if (next <= target_top) // land exactly on the target height
       sim.walls.velocity[kTop] = -(sim.walls.position[kTop] - target_top) / sim.time_step();
     sim.step();
+    if (progress && n % kUcmProgressEvery == 0)
+      progress(n,
+               0.9 * std::clamp((start_top - sim.walls.position[kTop]) / (start_top - target_top),
+                                0.0, 1.0));
   }
   sim.walls.velocity = {};
   sim.walls.position[kTop] = target_top;
@@ -58,6 +65,8 @@ InitialParticles compact(const Scene& base, const Stage& st, const InitialPartic
     if (++n > budget) throw RunError("stage '" + st.name + "': UCM generation exceeded max_steps");
     sim.step();
     if (k % 50 == 0 && sim.unbalanced_force_ratio() <= st.ucm.layer_unbalanced_force_ratio) break;
+    if (progress && n % kUcmProgressEvery == 0)
+      progress(n, 0.9 + 0.1 * static_cast<double>(k) / kRelaxSteps);
   }
   steps += n;
   sim.timings.lap(StepPhase::control);
@@ -79,7 +88,8 @@ double solid_area_in_band(const ParticleSet& p, double y_low, double y_high) {
   return a;
 }
 
-UcmReport generate_ucm(const Scene& scene, const Stage& st, Simulation& sim) {
+UcmReport generate_ucm(const Scene& scene, const Stage& st, Simulation& sim,
+                       const UcmProgress& progress) {
   const UcmSettings& u = st.ucm;
   // Radii in a seeded random order, so that every layer has the same size distribution.
   std::vector<double> radii = sim.particles.r;
@@ -94,6 +104,9 @@ UcmReport generate_ucm(const Scene& scene, const Stage& st, Simulation& sim) {
   InitialParticles stack;
   double top = 0.0, stack_solid = 0.0;
   UcmReport report;
+  // Layer k compacts a stack of k layers: its share of the work is k / (1 + 2 + ... + layers).
+  const double total_weight = 0.5 * layers * (layers + 1);
+  double done_weight = 0.0;
   for (int layer = 1; layer <= layers; ++layer) {
     const std::size_t from = n * static_cast<std::size_t>(layer - 1) / layers;
     const std::size_t to = n * static_cast<std::size_t>(layer) / layers;
@@ -112,8 +125,12 @@ UcmReport generate_ucm(const Scene& scene, const Stage& st, Simulation& sim) {
                          std::pow(1.0 - static_cast<double>(layer - 1) / (layers - 1), u.exponent)
                    : 0.0;
     const double target_top = stack_solid * (1.0 + u.void_ratio * (1.0 + under)) / width;
+    const UcmProgress layer_progress = [&](std::int64_t layer_steps, double f) {
+      if (progress) progress(report.steps + layer_steps, (done_weight + layer * f) / total_weight);
+    };
     stack = compact(scene, st, stack, {0.0, width, 0.0, top + strip}, target_top, report.steps,
-                    sim.timings);
+                    sim.timings, layer_progress);
+    done_weight += layer;
     top = target_top;
   }
   Scene final_scene = scene;

@@ -335,7 +335,10 @@ private:
   void run_stage(const Stage& st, bool resuming) {
     progress_.begin_stage(st.name, stage_index_, static_cast<int>(scene_.stages.size()));
     if (!resuming && st.kind == StageKind::generate) {
-      const protocol::UcmReport report = protocol::generate_ucm(scene_, st, sim_);
+      const protocol::UcmReport report =
+          protocol::generate_ucm(scene_, st, sim_, [&](std::int64_t steps, double fraction) {
+            progress_.update(steps, sim_.time, fraction); // the generation takes no time
+          });
       set_strain_reference();
       sink_.set_summary("ucm_void_ratio", report.void_ratio);
       for (std::size_t k = 0; k < report.layer_void_ratio.size(); ++k)

@@ -9,6 +9,7 @@
 
 #include "core/particle_generator.hpp"
 #include "measure/contact_stress.hpp"
+#include "protocol/ucm_generator.hpp"
 #include "sim/stage_runner.hpp"
 #include "support/memory_sink.hpp"
 #include "support/protocol_scene.hpp"
@@ -70,6 +71,26 @@ TEST(Ucm, HitsTargetVoidRatioAndHomogeneousLayers) {
     const double ek = sp->sink.summary.at("ucm_layer_" + std::to_string(k) + "_void_ratio");
     EXPECT_NEAR(ek, mean, 0.02 * mean) << "layer " << k; // issue acceptance: +-2 % of the mean
   }
+}
+
+// The generation reports its progress (the paper specimen's takes minutes): the share of the
+// work done rises from near 0 to near 1 and never falls, with the steps.
+TEST(Ucm, ReportsProgressThatRisesWithTheSteps) {
+  Scene s = specimen_scene(100); // 5 layers of 20 disks: enough to see the layers' weights
+  const Stage st = ucm_stage();
+  Simulation sim(s, generate_particles(s.particles, s.box, 3));
+  std::vector<std::pair<std::int64_t, double>> calls;
+  const protocol::UcmReport report = protocol::generate_ucm(
+      s, st, sim, [&](std::int64_t steps, double f) { calls.emplace_back(steps, f); });
+  ASSERT_GT(calls.size(), 5u);          // a call every kUcmProgressEvery steps
+  EXPECT_LT(calls.front().second, 0.1); // the first layer is a fifteenth of the work (5 layers)
+  EXPECT_GT(calls.back().second, 0.9);  // the last layer's compaction is a third of it
+  for (std::size_t k = 1; k < calls.size(); ++k) {
+    EXPECT_GT(calls[k].first, calls[k - 1].first) << k;
+    EXPECT_GE(calls[k].second, calls[k - 1].second) << k;
+    EXPECT_LE(calls[k].second, 1.0) << k;
+  }
+  EXPECT_LE(calls.back().first, report.steps);
 }
 
 // A dense specimen consolidated to 1 MPa, shared by the shear tests (each copies it).
