@@ -4,6 +4,10 @@ description: the study's 6000-disk specimen, 10 MHBS cycles, sand up to 30 cycle
 particles: 6000
 seed: 21
 time_scale: {monotonic: 1000, cyclic: 1000}
+# time_step.safety of every run: the step as a fraction of sqrt(m/sum k) (physics.md §11). 0.4
+# costs half of 0.2 and moves E_d, lambda_d, peak excess pore pressure less than the chaos floor
+# does (docs/accuracy.md: 6000 disks, and the smoke sweep); 0.8 does not settle.
+safety: 0.4
 cycles: {mhbs: 10, sand: 30}
 monotonic_max_strain: 0.08
 series_every: {preparation: 2000, monotonic: 500, cyclic: 200}
@@ -28,7 +32,7 @@ accuracy:
   # set 0.8333333333333334 to run the sweep as specified once the calibration does.
   q_cyc_fraction: 0.4
   floor_perturbation: 1.0e-3           # the chaos floor: the base with its time step 0.1 % longer
-  base: {time_scale: 1000, safety: 0.2, particles: 6000, fluid: lumped, coupling: 1}
+  base: {time_scale: 1000, safety: 0.4, particles: 6000, fluid: lumped, coupling: 1}
   knobs:
     time_scale: [100, 316.228, 1000, 3162.28, 10000]
     safety: [0.1, 0.2, 0.4]

@@ -5,6 +5,7 @@ description: 300-disk specimen, 3 MHBS cycles; every figure and table in minutes
 particles: 300
 seed: 21
 time_scale: {monotonic: 1000, cyclic: 1000}
+safety: 0.4                    # time_step.safety of every run (paper.yaml, docs/accuracy.md)
 cycles: {mhbs: 3, sand: 30}
 monotonic_max_strain: 0.08
 series_every: {preparation: 1000, monotonic: 200, cyclic: 50}
@@ -23,10 +24,10 @@ accuracy:
   q_cyc_fraction: 0.4          # of q_f,MHBS (docs/accuracy.md: at 5/6 the 300-disk sample fails in cycle 1,
                                # at 0.5 it sits on a bond-breakage tipping point)
   floor_perturbation: 1.0e-3   # the chaos floor: the base with its time step 0.1 % longer
-  base: {time_scale: 1000, safety: 0.2, particles: 300, fluid: lumped, coupling: 1}
+  base: {time_scale: 1000, safety: 0.4, particles: 300, fluid: lumped, coupling: 1}
   knobs:
     time_scale: [300, 1000, 3000]
-    safety: [0.1, 0.2]
+    safety: [0.1, 0.2, 0.4]
     particles: [600, 300]
     fluid: [grid5x10, lumped]
     coupling: [1, 10, 100]

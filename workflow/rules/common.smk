@@ -40,7 +40,7 @@ LOGS = f"{RES}/logs"
 THREADS = SET["threads"]
 # The profile settings a simulation depends on (a params value, so that changing one re-runs the
 # runs, while render_width, resources or validation settings do not).
-RUN_SETTINGS = ";".join(f"{k}={SET[k]}" for k in ("particles", "seed", "time_scale", "cycles",
+RUN_SETTINGS = ";".join(f"{k}={SET[k]}" for k in ("particles", "seed", "time_scale", "safety", "cycles",
                         "monotonic_max_strain", "series_every", "max_steps"))
 ENV = f"OMP_NUM_THREADS={THREADS} OMP_WAIT_POLICY=passive"
 
@@ -156,6 +156,11 @@ def acc_variants():
     return rows
 
 
+for _k, _v in (("safety", SET["safety"]), ("time_scale", SET["time_scale"]["cyclic"]),
+               ("particles", SET["particles"])):
+    if float(ACC["base"][_k]) != float(_v):  # the sweep is around the profile's own settings
+        raise ValueError(f"{_profile_path}: accuracy.base.{_k}: expected the profile's {_k} "
+                         f"({_v}), got {ACC['base'][_k]}")
 ACC_ROWS = acc_variants()
 for _a, _b in itertools.combinations({repr(sorted(v.items())): v for _, _, v in ACC_ROWS}.values(), 2):
     if acc_run_id(_a) == acc_run_id(_b):  # lab() keeps 6 digits: two settings must not merge

@@ -15,7 +15,7 @@ properties:
     uniqueItems: true
   settings:
     type: object
-    required: [name, particles, seed, time_scale, cycles, monotonic_max_strain, series_every,
+    required: [name, particles, seed, time_scale, safety, cycles, monotonic_max_strain, series_every,
                max_steps, cycles_used_from, threads, prioritize, render_width, validation, resources,
                accuracy]
     additionalProperties: false
@@ -38,6 +38,7 @@ properties:
         properties:
           mhbs: {type: integer, minimum: 1}
           sand: {type: integer, minimum: 1}
+      safety: {type: number, exclusiveMinimum: 0, maximum: 1}
       monotonic_max_strain: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
       series_every:
         type: object

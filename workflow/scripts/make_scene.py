@@ -7,7 +7,8 @@ KIND: specimen | sand_consolidate | sand_monotonic | sand_cyclic | mhbs_monotoni
 options: --source H5 (snapshot source: the end of its last stage), --qf-from H5, --T K, --S frac,
          --sigma MPa, --record a,b (outputs.record, schema v2), --name NAME
 numerical knobs (the accuracy_cost sweep, docs/accuracy.md; default: the profile's / study's):
-         --particles N, --time-scale X (the shear stage's), --safety X (time_step.safety),
+         --particles N, --time-scale X (the shear stage's), --safety X (time_step.safety; default
+         the profile's),
          --fluid lumped|gridNXxNY (fluid.mode and grid cells), --coupling N, --cycles N,
          --q-cyc-fraction F
 The physics stays in the engine: this only writes keys of docs/configs.md."""
@@ -115,8 +116,8 @@ def main(argv):
     scene["materials"] = study["materials"]
     scene["damping"] = study["damping"]
     scene["fluid"] = fluid_block(study["fluid"], a.fluid, a.coupling)
-    if a.safety is not None:
-        scene["time_step"] = {"mode": "auto", "safety": a.safety}
+    scene["time_step"] = {"mode": "auto",
+                          "safety": a.safety if a.safety is not None else prof["safety"]}
     bonded = a.kind.startswith("mhbs") or a.kind == "material"
     if bonded:
         scene["effects"] = scene["effects"][:3] + ["bonds"] + scene["effects"][3:]
