@@ -14,6 +14,7 @@ import time
 
 import h5py
 import numpy as np
+import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
@@ -25,6 +26,11 @@ def mh(temperature=283.0, q_ref=1.5e7):
     return (f"mh: {{temperature: {temperature}, strength: {{form: linear, linear: {{q_ref: {q_ref}}}}}, "
             f"rate: {{sign_fix: true, min_rate: 1.0}}}}\n")
 
+
+# The cases on an automatic time step run at the study's: the workflow profiles' safety factor.
+ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
+with open(os.path.join(ROOT, "configs", "profiles", "paper.yaml")) as _f:
+    SAFETY = float(yaml.safe_load(_f)["safety"])
 
 BONDED = "effects: [contacts, rolling_resistance, viscous_damping, bonds, pore_fluid]\n"
 SAND = "effects: [contacts, rolling_resistance, viscous_damping, pore_fluid]\n"
@@ -229,6 +235,8 @@ def run_case(mhdem, work, case):
         f.write(text)
     result = os.path.join(work, case + ".h5")
     cmd = [mhdem, "run", scene, "-o", result, "--quiet"]
+    if "mode: fixed" not in text:
+        cmd += ["--set", f"time_step.safety={SAFETY}"]
     if case != "specimen":
         if energy_supported(mhdem, scene):
             cmd += ["--set", "outputs.record=[energy]"]
