@@ -97,6 +97,20 @@ const std::pair<std::vector<double> contact::ContactWork::*, const char*> kWorkT
     {&contact::ContactWork::m_damp, "m_damp"},         {&contact::ContactWork::slip, "slip"},
     {&contact::ContactWork::hysteresis, "hysteresis"}, {&contact::ContactWork::kink, "kink"}};
 
+// The unbonded law of the multi-pair tests: the sand's stiffnesses (K_n/K_un = 0.95), sliding,
+// rolling resistance and dashpots all active.
+contact::ContactParameters packing_law() {
+  contact::ContactParameters k;
+  k.kn = 6e8;
+  k.kun = 6e8 / 0.95;
+  k.ks = 4e8;
+  k.friction = 0.5;
+  k.bond_friction = 0.3;
+  k.rolling_beta = 0.5;
+  k.damping_ratio = 0.2;
+  return k;
+}
+
 // A jittered lattice of 120 disks of random radii: about half of the 400-odd neighbour pairs
 // overlap, the others are apart; random velocities and spins; every third pair's bond broken.
 struct JitteredPacking {
@@ -127,13 +141,7 @@ struct JitteredPacking {
         }
     c.rebuild(is, js, p.size());
     for (std::size_t q = 0; q < c.size(); q += 3) c.history.bond_broken[q] = 1;
-    k.kn = 6e8;
-    k.kun = 6e8 / 0.95;
-    k.ks = 4e8;
-    k.friction = 0.5;
-    k.bond_friction = 0.3;
-    k.rolling_beta = 0.5;
-    k.damping_ratio = 0.2;
+    k = packing_law();
     if (constants) contact::prepare_pair_constants(p, c, k);
   }
   // With the energy bookkeeping: each pair's work terms summed over the steps (the released
@@ -277,13 +285,7 @@ struct KinkedPairs {
     }
     c.rebuild(is, js, p.size());
     for (std::size_t q = 0; q < c.size(); ++q) c.history.bond_broken[q] = 1;
-    k.kn = 6e8;
-    k.kun = 6e8 / 0.95; // delta_0 = 0.05 delta_max: the force is positive down to 5 % of it
-    k.ks = 4e8;
-    k.friction = 0.5;
-    k.bond_friction = 0.3;
-    k.rolling_beta = 0.5;
-    k.damping_ratio = 0.2;
+    k = packing_law(); // delta_0 = 0.05 delta_max: the force is positive down to 5 % of it
     if (constants) contact::prepare_pair_constants(p, c, k);
   }
   // Knots of the overlap [m] at steps 0, 10, 20, 30, 35 (linear between): apart; closing in
