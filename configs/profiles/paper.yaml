@@ -5,8 +5,9 @@ particles: 6000
 seed: 21
 time_scale: {monotonic: 1000, cyclic: 1000}
 # time_step.safety of every run: the step as a fraction of sqrt(m/sum k) (physics.md §11). 0.4
-# costs half of 0.2 and moves E_d, lambda_d, peak excess pore pressure less than the chaos floor
-# does (docs/accuracy.md: 6000 disks, and the smoke sweep); 0.8 does not settle.
+# costs half of 0.2; at 6000 disks it moves E_d by 0.02 % and the peak excess pore pressure by
+# 0.01 % from 0.2, but lambda_d by -3.3 % (first order in the step; docs/accuracy.md, "The
+# safety knob"); 0.8 does not settle. Set 0.2 here and in accuracy.base for the smaller bias.
 safety: 0.4
 cycles: {mhbs: 10, sand: 30}
 monotonic_max_strain: 0.08
@@ -15,7 +16,7 @@ max_steps: {preparation: 200000000, shear: 2000000000}
 cycles_used_from: 2
 threads: 1
 # Runs started as soon as their inputs exist (scripts/reproduce passes them to snakemake
-# --prioritize): the longest one (47 min on one core, docs/reproduction.md) would otherwise be
+# --prioritize): the longest one (47 min on one core at safety 0.2, docs/reproduction.md) would otherwise be
 # picked among the ready jobs at random and could start last, leaving one core idle at the end.
 prioritize: [mhbs/cyc_T283_S25_s0.1_qmhbs.h5]
 render_width: 1600

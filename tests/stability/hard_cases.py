@@ -29,8 +29,13 @@ def mh(temperature=283.0, q_ref=1.5e7):
 
 # The cases on an automatic time step run at the study's: the workflow profiles' safety factor.
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
-with open(os.path.join(ROOT, "configs", "profiles", "paper.yaml")) as _f:
-    SAFETY = float(yaml.safe_load(_f)["safety"])
+def _profile_safety(name):
+    with open(os.path.join(ROOT, "configs", "profiles", f"{name}.yaml")) as f:
+        return float(yaml.safe_load(f)["safety"])
+
+
+SAFETY = _profile_safety("paper")
+assert _profile_safety("smoke") == SAFETY, "the profiles' safety differ: which do the cases test?"
 
 BONDED = "effects: [contacts, rolling_resistance, viscous_damping, bonds, pore_fluid]\n"
 SAND = "effects: [contacts, rolling_resistance, viscous_damping, pore_fluid]\n"

@@ -156,10 +156,11 @@ def acc_variants():
     return rows
 
 
-for _k, _v in (("safety", SET["safety"]), ("time_scale", SET["time_scale"]["cyclic"]),
-               ("particles", SET["particles"])):
+for _k, _key, _v in (("safety", "safety", SET["safety"]),
+                     ("time_scale", "time_scale.cyclic", SET["time_scale"]["cyclic"]),
+                     ("particles", "particles", SET["particles"])):
     if float(ACC["base"][_k]) != float(_v):  # the sweep is around the profile's own settings
-        raise ValueError(f"{_profile_path}: accuracy.base.{_k}: expected the profile's {_k} "
+        raise ValueError(f"{_profile_path}: accuracy.base.{_k}: expected the profile's {_key} "
                          f"({_v}), got {ACC['base'][_k]}")
 ACC_ROWS = acc_variants()
 for _a, _b in itertools.combinations({repr(sorted(v.items())): v for _, _, v in ACC_ROWS}.values(), 2):

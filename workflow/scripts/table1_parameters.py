@@ -38,6 +38,7 @@ rows = [
     ("Bonds", "max gap g_max", b["max_gap"], "m", "ASSUMPTION §5.3"),
     ("Loading", "axial strain rate", ld["strain_rate"] * 6000, "%/min", "paper Sec. 4"),
     ("Loading", "time scale (monotonic / cyclic)", f"{prof['time_scale']['monotonic']:g} / {prof['time_scale']['cyclic']:g}", "-", "ASSUMPTION §7.3"),
+    ("Numerics", "time-step safety (of sqrt(m / sum k))", prof["safety"], "-", "docs/accuracy.md"),
     ("Loading", "q_cyc / q_f", round(ld["q_cyc_fraction"], 4), "-", "paper Sec. 4 (5/6)"),
     ("Loading", "cycles MHBS / sand (max)", f"{prof['cycles']['mhbs']} / {prof['cycles']['sand']}", "-", f"profile {prof['name']}"),
 ]

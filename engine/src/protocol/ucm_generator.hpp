@@ -18,10 +18,10 @@ struct UcmReport {
   std::int64_t steps = 0;
 };
 
-// Called during the generation every kUcmProgressEvery steps: the stage's steps so far and the
-// share of the work done (in [0, 1]: each layer's compaction by its wall travel, weighted by the
-// disks in the stack, whose count sets the cost of a step). For the run's progress line: the
-// paper specimen's generation takes minutes.
+// Called during the generation every kUcmProgressEvery steps of each layer's compaction: the
+// stage's steps so far and the share of the work done (in [0, 1]: each layer's compaction by its
+// wall travel, weighted by the disks in the stack, whose count sets the cost of a step). For the
+// run's progress line: the paper specimen's generation takes minutes.
 using UcmProgress = std::function<void(std::int64_t steps, double fraction)>;
 inline constexpr std::int64_t kUcmProgressEvery = 1000;
 

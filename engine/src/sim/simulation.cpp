@@ -182,8 +182,8 @@ void Simulation::compute_forces() {
     for (auto& wc : wall_contacts) wc.work.resize(wc.particle.size());
     for (auto* v : {&bonds.fn_damp, &bonds.fs_damp, &bonds.m_damp}) v->resize(bonds.size());
   }
-  // Each kernel is an omp for with its implicit barrier, so the master's laps see every thread
-  // done.
+  // Each kernel ends with a barrier (an omp for's implicit one, or the bond pass's own), so the
+  // master's laps see every thread done.
 #pragma omp parallel
   {
     pipeline_.pair_kernel(args);

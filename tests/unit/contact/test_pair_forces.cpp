@@ -260,9 +260,10 @@ template <bool E> void expect_every_instantiation_equals_scalar() {
 
 // Twelve separate pairs, each driven head-on through a prescribed overlap history that crosses
 // every kink of the normal law inside a step (never at a step end): it closes, loads, unloads,
-// reloads past its largest overlap and opens while its force is still positive. Pair m's history
-// is the same scaled by 1 + 0.07 m, so the twelve lanes cross their kinks at different fractions
-// of a step.
+// reloads past its largest overlap and opens while its force is still positive. Pair m starts
+// further apart, reloads further and ends further apart than pair m - 1 (not in proportion: the
+// kinks, 0, delta_max and delta_0 = 0.05 delta_max, stay where they are), so the twelve lanes
+// cross each kink at a different fraction of a step.
 struct KinkedPairs {
   static constexpr int kPairs = 12;
   static constexpr double kDt = 1e-6;
@@ -288,16 +289,18 @@ struct KinkedPairs {
     k = packing_law(); // delta_0 = 0.05 delta_max: the force is positive down to 5 % of it
     if (constants) contact::prepare_pair_constants(p, c, k);
   }
-  // Knots of the overlap [m] at steps 0, 10, 20, 30, 35 (linear between): apart; closing in
-  // step 2 up to delta_max 2e-6; unloading to 1.05e-6; reloading, past 2e-6 in step 25 (1.85 ->
-  // 2.05) up to 3.05e-6; opening in step 35 from 0.29e-6 (above delta_0 = 0.15e-6) to -0.4e-6.
+  // Knots of the overlap [m] at steps 0, 10, 20, 30, 35 (linear between), pair 0 (pair 11):
+  // apart at -0.35e-6 (-0.54e-6); closing in step 2 (3) up to delta_max 2e-6; unloading to
+  // 1.05e-6; reloading up to 3.05e-6 (3.19e-6), past 2e-6 in step 25 at 0.75 (0.43) of it;
+  // opening in step 35 from 0.29e-6 (0.23e-6; delta_0 0.15e-6, 0.16e-6) to -0.4e-6 (-0.51e-6).
   static double overlap(int m, int step) {
-    static constexpr double at[] = {-0.35e-6, 2e-6, 1.05e-6, 3.05e-6, -0.4e-6};
+    const double at[] = {-0.35e-6 * (1.0 + 0.05 * m), 2e-6, 1.05e-6, (3.05 + 0.013 * m) * 1e-6,
+                         -(0.4 + 0.01 * m) * 1e-6};
     static constexpr int knot[] = {0, 10, 20, 30, 35};
     int i = 0;
     while (i < 3 && step > knot[i + 1]) ++i;
     const double t = double(step - knot[i]) / (knot[i + 1] - knot[i]);
-    return (1.0 + 0.07 * m) * (at[i] + t * (at[i + 1] - at[i]));
+    return at[i] + t * (at[i + 1] - at[i]);
   }
   static constexpr int kSteps = 35;
   std::vector<std::vector<double>> kink_by_step; // [step][pair]
