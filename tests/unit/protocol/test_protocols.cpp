@@ -82,7 +82,7 @@ TEST(Ucm, ReportsProgressThatRisesWithTheSteps) {
   std::vector<std::pair<std::int64_t, double>> calls;
   const protocol::UcmReport report = protocol::generate_ucm(
       s, st, sim, [&](std::int64_t steps, double f) { calls.emplace_back(steps, f); });
-  ASSERT_GT(calls.size(), 5u); // a call every kUcmProgressEvery steps of each layer
+  ASSERT_GT(calls.size(), 5u);          // a call every kUcmProgressEvery steps of each layer
   EXPECT_LT(calls.front().second, 0.1); // the first layer is a fifteenth of the work (5 layers)
   EXPECT_GT(calls.back().second, 0.9);  // the last layer's compaction is a third of it
   for (std::size_t k = 1; k < calls.size(); ++k) {
