@@ -14,12 +14,14 @@ import time
 
 import h5py
 import numpy as np
-import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
+sys.path.insert(0, os.path.join(ROOT, "workflow", "scripts"))
 import stability_checks as checks  # noqa: E402
 from snapshot_source import snapshot_source  # noqa: E402
+from mhlib import load_yaml  # noqa: E402  (the workflow's reader of the profiles)
 
 # The study's calibration (docs/calibration.md), as in configs/scenes/undrained_cyclic_mhbs.yaml.
 def mh(temperature=283.0, q_ref=1.5e7):
@@ -27,11 +29,10 @@ def mh(temperature=283.0, q_ref=1.5e7):
             f"rate: {{sign_fix: true, min_rate: 1.0}}}}\n")
 
 
-# The cases on an automatic time step run at the study's: the workflow profiles' safety factor.
-ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
+# The cases on an automatic time step run at the study's: the workflow profiles' safety factor
+# (a fixed-step case accepts it and ignores it, docs/configs.md).
 def _profile_safety(name):
-    with open(os.path.join(ROOT, "configs", "profiles", f"{name}.yaml")) as f:
-        return float(yaml.safe_load(f)["safety"])
+    return float(load_yaml(os.path.join(ROOT, "configs", "profiles", f"{name}.yaml"))["safety"])
 
 
 SAFETY = _profile_safety("paper")
@@ -239,9 +240,7 @@ def run_case(mhdem, work, case):
     with open(scene, "w") as f:
         f.write(text)
     result = os.path.join(work, case + ".h5")
-    cmd = [mhdem, "run", scene, "-o", result, "--quiet"]
-    if "mode: fixed" not in text:
-        cmd += ["--set", f"time_step.safety={SAFETY}"]
+    cmd = [mhdem, "run", scene, "-o", result, "--quiet", "--set", f"time_step.safety={SAFETY}"]
     if case != "specimen":
         if energy_supported(mhdem, scene):
             cmd += ["--set", "outputs.record=[energy]"]

@@ -125,9 +125,11 @@ UcmReport generate_ucm(const Scene& scene, const Stage& st, Simulation& sim,
                          std::pow(1.0 - static_cast<double>(layer - 1) / (layers - 1), u.exponent)
                    : 0.0;
     const double target_top = stack_solid * (1.0 + u.void_ratio * (1.0 + under)) / width;
-    const UcmProgress layer_progress = [&](std::int64_t layer_steps, double f) {
-      if (progress) progress(report.steps + layer_steps, (done_weight + layer * f) / total_weight);
-    };
+    const UcmProgress layer_progress =
+        progress ? UcmProgress([&](std::int64_t layer_steps, double f) {
+          progress(report.steps + layer_steps, (done_weight + layer * f) / total_weight);
+        })
+                 : UcmProgress{};
     stack = compact(scene, st, stack, {0.0, width, 0.0, top + strip}, target_top, report.steps,
                     sim.timings, layer_progress);
     done_weight += layer;
