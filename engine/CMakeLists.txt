@@ -28,7 +28,9 @@ add_library(mhdem_core STATIC
   src/measure/recorders.cpp
   src/protocol/ucm_generator.cpp
   src/protocol/bond_activation.cpp
+  src/protocol/stable_step.cpp
   src/contact/bond_store.cpp
+  src/contact/contact_modes.cpp
   src/contact/bond_kernels.cpp
   src/contact/pair_kernels.cpp
   src/material/mh_modulus.cpp

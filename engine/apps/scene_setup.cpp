@@ -9,7 +9,7 @@
 #include "io/hdf5_reader.hpp"
 #include "io/particle_csv.hpp"
 #include "mhdem/errors.hpp"
-#include "protocol/bond_activation.hpp"
+#include "protocol/stable_step.hpp"
 
 namespace mhdem::app {
 
@@ -86,6 +86,28 @@ PreparedRun prepare_run(const std::string& scene_path, const std::vector<std::st
                     "<= " + describe(scene.time_step.safety * limit / run.simulation->time_step()) +
                         " (the automatic step " + describe(run.simulation->time_step()) +
                         " s would exceed the stable limit 2/omega_max = " + describe(limit) + " s)",
+                    describe(scene.time_step.safety));
+  // The dashpots lower the limit of a single contact's modes below 2/omega (the slip mode of two
+  // touching disks first, which the automatic step's t_c underrates): a scene-wide bound.
+  const protocol::ContactModeLimit modes = protocol::contact_mode_limit(scene, *run.simulation);
+  const bool dashpots = run.simulation->contact_parameters().damping_ratio > 0.0;
+  const std::string local = "local damping " + describe(modes.local_damping);
+  const std::string with_what = dashpots && modes.local_damping > 0.0 ? "its dashpots and " + local
+                                : dashpots                            ? "its dashpots"
+                                : modes.local_damping > 0.0           ? local
+                                                                      : "its springs";
+  if (!scene.time_step.automatic && scene.time_step.fixed > modes.step)
+    run.loaded.fail("time_step.value",
+                    "<= " + describe(modes.step) +
+                        " s (the stable step of velocity Verlet for the " + modes.step_mode +
+                        " of radius " + describe(modes.radius) + " m with " + with_what +
+                        ", docs/robustness.md)",
+                    describe(scene.time_step.fixed));
+  if (scene.time_step.automatic && scene.time_step.safety > modes.safety)
+    run.loaded.fail("time_step.safety",
+                    "<= " + describe(modes.safety) + " (above it the " + modes.safety_mode +
+                        " is unstable under velocity Verlet with " + with_what +
+                        ", docs/robustness.md)",
                     describe(scene.time_step.safety));
   run.resolved_yaml = io::emit_resolved_yaml(scene);
   Scene without_interval = scene;

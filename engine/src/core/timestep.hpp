@@ -2,7 +2,7 @@
 // Automatic time step (physics.md §11): the smallest over disks of sqrt(m / sum k_n) and
 // sqrt(I / sum k_rot), where the sums run over the springs acting on the disk now.
 
-#include <numbers>
+#include <cmath>
 #include <vector>
 
 #include "core/particle_set.hpp"
@@ -18,15 +18,14 @@ struct DiskStiffness {
 double characteristic_time(const ParticleSet& particles, const DiskStiffness& stiffness,
                            double fallback_k, double fallback_krot);
 
-// The stable limit of velocity Verlet, dt_crit = 2 / omega_max, with omega_max bounded from the
-// characteristic time t_c = min_i sqrt(m_i / sum_i k): the Rayleigh quotient of the stiffness
-// matrix gives omega_max^2 <= 2 max_i (sum_i k) / m_i (each spring k (u_j - u_i)^2 <= 2 k (u_i^2 +
-// u_j^2)), so dt_crit >= sqrt(2) t_c. The bound is reached by a disk between two walls and by two
-// disks on one spring; a chain wall-disk-disk-wall sits 13 % below its dt_crit. A fixed step above
-// this limit is a config error; the automatic step is safety x t_c = safety / sqrt(2) of it
-// (default safety 0.2: 0.14 of the limit).
-inline double stable_step_limit(double characteristic_time) {
-  return std::numbers::sqrt2 * characteristic_time;
+// The stable step of velocity Verlet on one damped mode x'' = -omega2 x - gamma x', its dashpot
+// read at the half-step velocity as sim/simulation.cpp does (gamma = 2 zeta omega): the step
+// maps (x_n, dt v_{n-1/2}) by a matrix of trace 2 - omega2 dt^2 - gamma dt and determinant
+// 1 - gamma dt, whose eigenvalues stay inside the unit circle (Jury) for
+// omega2 dt^2 + 2 gamma dt < 4, i.e. dt < 2 (sqrt(1 + zeta^2) - zeta) / omega: 2 / omega without
+// damping, 18 % less at zeta = 0.2, 38 % less at zeta = 0.5.
+inline double damped_stable_step(double omega2, double gamma) {
+  return 4.0 / (gamma + std::sqrt(gamma * gamma + 4.0 * omega2));
 }
 
 } // namespace mhdem

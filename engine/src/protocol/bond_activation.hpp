@@ -22,16 +22,6 @@ struct BondActivationReport {
   double young_modulus = 0.0;         // E of the MH at activation [Pa]
 };
 
-// The stable limit of the step for the springs acting now (bonds, disk and wall contacts, the
-// gridded fluid's K_f / n spring): dt_crit = 2 / omega_max of velocity Verlet, with omega_max from
-// a per-disk bound of the Rayleigh quotient (docs/robustness.md, "Time-step guard"). A disk
-// without a spring counts as having one disk contact. Never above the true dt_crit.
-double stable_step_limit(const Scene& scene, const Simulation& sim);
-
-// Throws ConfigError (exit 2) when the step of the run exceeds that limit once the bonds act:
-// a fixed step (key time_step.value) or the automatic one (time_step.safety).
-void check_time_step(const Scene& scene, const Simulation& sim, const std::string& when);
-
 // Throws RunError when no pair qualifies or the target cannot be met (see the message).
 BondActivationReport activate_bonds(const Scene& scene, const Stage& stage, Simulation& sim);
 

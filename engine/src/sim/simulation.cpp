@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <numeric>
 
 #include "contact/restitution.hpp"
@@ -536,11 +537,22 @@ void Simulation::apply_servo() {
   }
 }
 
+// The stiffness one disk contact (the stiffer of K_un and K_s) and one wall contact add to a
+// disk's translational sum in characteristic_time.
+namespace {
+double pair_translational_stiffness(const contact::ContactParameters& k) {
+  return std::max(k.kun, k.ks);
+}
+double wall_translational_stiffness(const contact::ContactParameters& k) {
+  return std::max(k.wall_kn, k.wall_friction > 0 ? k.wall_ks : 0);
+}
+} // namespace
+
 double Simulation::characteristic_time() const {
   DiskStiffness s;
   s.translational.assign(particles.size(), 0.0);
   s.rotational.assign(particles.size(), 0.0);
-  const double kmax = std::max(params_.kun, params_.ks);
+  const double kmax = pair_translational_stiffness(params_);
   const bool rolling = rolling_;
   for (std::size_t q = 0; q < pairs.size(); ++q) {
     const std::int32_t i = pairs.i[q], j = pairs.j[q];
@@ -563,7 +575,7 @@ double Simulation::characteristic_time() const {
     s.rotational[i] += bonds.ks[q] * particles.r[i] * particles.r[i] + bonds.kr[q];
     s.rotational[j] += bonds.ks[q] * particles.r[j] * particles.r[j] + bonds.kr[q];
   }
-  const double kwall = std::max(params_.wall_kn, params_.wall_friction > 0 ? params_.wall_ks : 0);
+  const double kwall = wall_translational_stiffness(params_);
   for (int w = 0; w < kWallCount; ++w)
     for (const std::int32_t i : wall_contacts[w].particle) {
       const double centre = kWallIsVertical[w] ? particles.x[i] : particles.y[i];
@@ -591,6 +603,25 @@ double Simulation::characteristic_time() const {
   for (double r : particles.r) r_typ = std::min(r_typ, r);
   return mhdem::characteristic_time(particles, s, std::max(kmax, kwall),
                                     params_.ks * r_typ * r_typ);
+}
+
+double Simulation::single_contact_time(std::size_t i, contact::ContactKind kind) const {
+  const double r = particles.r[i], inertia = 1.0 / particles.inv_inertia[i];
+  double k = 0.0, krot = 0.0;
+  if (kind == contact::ContactKind::disk_pair) {
+    k = pair_translational_stiffness(params_);
+    krot = params_.ks * r * r +
+           (rolling_ ? contact::rolling_stiffness(params_.kn, params_.rolling_beta, r) : 0.0);
+  } else {
+    k = wall_translational_stiffness(params_);
+    krot = params_.wall_friction > 0.0 ? params_.wall_ks * r * r : 0.0;
+  }
+  // As characteristic_time's fallbacks: no rotational spring counts as one disk contact's
+  // shear spring at the smallest radius (r itself for the smallest disk).
+  if (!(krot > 0.0)) krot = params_.ks * r * r;
+  double t = std::sqrt(particles.mass[i] / k);
+  if (krot > 0.0) t = std::min(t, std::sqrt(inertia / krot));
+  return t;
 }
 
 double Simulation::automatic_time_step() const {

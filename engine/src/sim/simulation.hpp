@@ -8,6 +8,7 @@
 #include <string>
 
 #include "contact/bond_store.hpp"
+#include "contact/contact_modes.hpp"
 #include "contact/contact_parameters.hpp"
 #include "contact/contact_store.hpp"
 #include "contact/mh_bond_law.hpp"
@@ -72,6 +73,10 @@ public:
   double automatic_time_step() const;
   void refresh_automatic_time_step() { dt_ = automatic_time_step(); }
   double characteristic_time() const;
+  // What characteristic_time() gives disk i with a single contact, a disk of its own size or a
+  // wall, when i is the smallest disk (its fallback takes i's radius for the smallest one);
+  // protocol::contact_mode_limit divides the contact's stable step by it.
+  double single_contact_time(std::size_t i, contact::ContactKind kind) const;
 
   // MH bonds (physics.md §1, §5.3): the strength law of the run, the pore pressure the bonds see,
   // and the loading-rate scale (simulated 1/s -> physical %/min in Eq. 8).

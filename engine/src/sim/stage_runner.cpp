@@ -15,6 +15,7 @@
 #include "protocol/bond_activation.hpp"
 #include "protocol/ucm_generator.hpp"
 #include "sim/checkpoint_state.hpp"
+#include "sim/cyclic_progress.hpp"
 
 namespace mhdem {
 
@@ -323,9 +324,9 @@ private:
     if (!std::isnan(st.end.porosity) && porosity0 > st.end.porosity)
       f = std::max(f, (porosity0 - sim_.porosity()) / (porosity0 - st.end.porosity));
     if (!std::isnan(st.end.axial_strain)) f = std::max(f, axial_strain() / st.end.axial_strain);
-    if (st.kind == StageKind::cyclic && st.end.cycles > 0)
-      f = std::max(f, static_cast<double>(std::max<std::size_t>(boundaries_.size(), 1) - 1) /
-                          st.end.cycles);
+    if (st.kind == StageKind::cyclic && st.end.cycles > 0 && q_cyc_ > 0.0)
+      f = std::max(f, cyclic_path_fraction(wall_state(sim_).q() / q_cyc_, boundaries_.size(),
+                                           direction_ < 0.0, st.end.cycles));
     return std::clamp(f, 0.0, 1.0);
   }
 
