@@ -9,6 +9,7 @@ add_library(mhdem_core STATIC
   src/core/particle_generator.cpp
   src/core/particle_checks.cpp
   src/core/timestep.cpp
+  src/core/thread_team.cpp
   src/contact/contact_store.cpp
   src/contact/restitution.cpp
   src/scene/step_pipeline.cpp
@@ -48,9 +49,22 @@ add_library(mhdem_core STATIC
 target_link_libraries(mhdem_core PUBLIC mhdem_headers OpenMP::OpenMP_CXX Eigen3::Eigen)
 # The bond and pair force passes are instantiated here only (MHDEM_KERNEL_COMPILE_OPTIONS:
 # top-level CMakeLists).
-set_source_files_properties(src/contact/bond_kernels.cpp src/contact/pair_kernels.cpp
+set_source_files_properties(src/contact/bond_kernels.cpp
   PROPERTIES COMPILE_OPTIONS
   "${MHDEM_KERNEL_COMPILE_OPTIONS}")
+# GCC's vectorisation report of the pair passes, read by the test pair_pass_vectorised: every
+# instantiation's loop must be vectorised (an innocuous rewrite once left the 8 energy ones
+# scalar and cyclic runs 1.3-1.6x slower, docs/performance.md round 9). GCC appends to
+# it at each compile of the file; no extra build step.
+set(MHDEM_PAIR_VECTOR_REPORT ${CMAKE_BINARY_DIR}/pair_kernels_vectorised.txt
+  CACHE INTERNAL "GCC -fopt-info report of pair_kernels.cpp")
+set(pair_kernel_options ${MHDEM_KERNEL_COMPILE_OPTIONS})
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  list(APPEND pair_kernel_options -fopt-info-vec-optimized-missed=${MHDEM_PAIR_VECTOR_REPORT})
+endif()
+set_source_files_properties(src/contact/pair_kernels.cpp
+  PROPERTIES COMPILE_OPTIONS
+  "${pair_kernel_options}")
 
 # Edges: YAML scenes, CSV particles, HDF5 results.
 add_library(mhdem_io STATIC

@@ -15,6 +15,11 @@ series_every: {preparation: 2000, monotonic: 500, cyclic: 200}
 max_steps: {preparation: 200000000, shear: 2000000000}
 cycles_used_from: 2
 threads: 1
+# The specimen's: every run waits for it, so it has the machine to itself (the two validation
+# jobs, ~30 s, run after it). On 2 threads it takes 291 s instead of 377 s, the same result; its
+# UCM stacks of fewer than 3000 disks stay on one thread (mhdem --min-disks-per-thread;
+# docs/performance.md, round 9).
+specimen_threads: 2
 # Runs started as soon as their inputs exist (scripts/reproduce passes them to snakemake
 # --prioritize): the longest one (47 min on one core at safety 0.2, docs/reproduction.md) would otherwise be
 # picked among the ready jobs at random and could start last, leaving one core idle at the end.

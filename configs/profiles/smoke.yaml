@@ -12,6 +12,7 @@ series_every: {preparation: 1000, monotonic: 200, cyclic: 50}
 max_steps: {preparation: 20000000, shear: 100000000}
 cycles_used_from: 2            # E_d, lambda_d = mean over cycles >= this (all if fewer)
 threads: 1                     # OpenMP threads per run (snakemake runs --cores of them at once)
+specimen_threads: 1            # the specimen's (paper.yaml); 300 disks are too few for two
 prioritize: []                 # runs to start first (paper.yaml); none: no run dominates here
 render_width: 1600
 validation: {settling_reynolds: [0.1, 10, 500], terzaghi_seed: 7}

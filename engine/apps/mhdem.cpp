@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "core/thread_team.hpp"
 #include "io/checkpoint.hpp"
 #include "io/hdf5_writer.hpp"
 #include "io/result_info.hpp"
@@ -44,13 +45,16 @@ commands:
 
 constexpr const char* kRunHelp =
     R"(usage: mhdem run SCENE [-o OUT.h5] [--set key.path=value]... [--threads N] [--quiet]
-                 [--checkpoint-every N] [--resume] [--timings]
+                 [--checkpoint-every N] [--resume] [--timings] [--min-disks-per-thread D]
 
 Runs every stage of SCENE and writes OUT.h5 (default: <scene name>.h5 in the current
 folder). The file is written as OUT.h5.partial and renamed when the run completes.
   -o, --output OUT.h5   result file
   --set key.path=value  override a scene value (repeatable), e.g. --set particles.count=800
   --threads N           OpenMP threads (default 1); results are identical for any N
+  --min-disks-per-thread D
+                        use a thread only for every D disks (default 1500): smaller systems
+                        run faster on fewer threads than --threads (1 uses them all)
   --quiet               no progress display
   --checkpoint-every N  write OUT.h5.ckpt every N steps (= --set outputs.checkpoint_every=N)
   --resume              continue from OUT.h5.ckpt if present (same scene, config and mhdem
@@ -74,16 +78,19 @@ Prints what a result file holds: provenance, series, snapshots and summary value
 
 constexpr const char* kBenchHelp =
     R"(usage: mhdem bench SCENE [--steps N] [--name NAME] [--threads N] [--set key.path=value]...
+                   [--min-disks-per-thread D]
 
 Prepares SCENE, runs its leading activate_bonds stages (untimed), applies the next stage's wall
 motion and drainage and runs N steps (default 2000) without output, then prints one line:
   name=NAME threads=N particles=P particle_steps_per_s=R wall_s=S peak_rss_mb=M
+--min-disks-per-thread D as for 'mhdem run'.
 )";
 
 struct Options {
   std::string command, target, output, name;
   std::vector<std::string> overrides;
   int threads = 1;
+  long long min_disks_per_thread = mhdem::kDefaultMinDisksPerThread;
   long long steps = 2000;
   long long checkpoint_every = -1; // -1: as the scene says
   bool quiet = false, help = false, resume = false, timings = false;
@@ -123,6 +130,8 @@ Options parse(int argc, char** argv) {
       o.overrides.push_back(a.substr(6));
     else if (a == "--threads")
       o.threads = static_cast<int>(parse_count(a, value(), 1));
+    else if (a == "--min-disks-per-thread")
+      o.min_disks_per_thread = parse_count(a, value(), 1);
     else if (a == "--steps")
       o.steps = parse_count(a, value(), 1);
     else if (a == "--name")
@@ -205,6 +214,7 @@ int cmd_check(const Options& o) {
 
 int cmd_run(const Options& o, int argc, char** argv) {
   omp_set_num_threads(o.threads);
+  mhdem::set_min_disks_per_thread(o.min_disks_per_thread);
   std::vector<std::string> overrides = o.overrides;
   if (o.checkpoint_every >= 0)
     overrides.push_back("outputs.checkpoint_every=" + std::to_string(o.checkpoint_every));
@@ -234,7 +244,8 @@ int cmd_run(const Options& o, int argc, char** argv) {
                          utc_now(),
                          host_name(),
                          std::filesystem::absolute(o.target).string(),
-                         command_line(argc, argv)};
+                         command_line(argc, argv),
+                         o.min_disks_per_thread};
   mhdem::io::Hdf5Writer writer(out);
   writer.begin(run.resolved_yaml, prov, mhdem::series_channels(scene));
   // With checkpoints the output so far is journalled, so that each checkpoint holds it.
@@ -272,6 +283,7 @@ int cmd_run(const Options& o, int argc, char** argv) {
 
 int cmd_bench(const Options& o) {
   omp_set_num_threads(o.threads);
+  mhdem::set_min_disks_per_thread(o.min_disks_per_thread);
   auto run = mhdem::app::prepare_run(o.target, o.overrides);
   mhdem::Simulation& sim = *run.simulation;
   // Set-up stages that take no steps (activate_bonds) run untimed; the next stage is timed.

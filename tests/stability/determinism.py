@@ -41,8 +41,13 @@ def run(mhdem, work, name, text, threads):
         f.write(text)
     out = os.path.join(work, f"{name}_t{threads}.h5")
     start = time.monotonic()
-    subprocess.run([mhdem, "run", scene, "-o", out, "--quiet", "--threads", str(threads)],
+    subprocess.run([mhdem, "run", scene, "-o", out, "--quiet", "--threads", str(threads),
+                    "--min-disks-per-thread", "1"],
                    check=True, env=dict(os.environ, OMP_NUM_THREADS=str(threads), OMP_WAIT_POLICY="PASSIVE"))
+    with h5py.File(out, "r") as f:  # 400 disks, 1 disk a thread at least: a team of `threads`
+        prov = f["provenance"].attrs
+        team = min(int(prov["threads"]), 400 // int(prov["min_disks_per_thread"]))
+    assert team == threads, f"{out}: /provenance: expected a team of {threads}, got {team}"
     return out, time.monotonic() - start
 
 

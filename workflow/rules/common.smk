@@ -38,6 +38,7 @@ RES = f"results/{PROFILE}"
 FIG = f"figures/{PROFILE}"
 LOGS = f"{RES}/logs"
 THREADS = SET["threads"]
+SPECIMEN_THREADS = SET["specimen_threads"]
 # The profile settings a simulation depends on (a params value, so that changing one re-runs the
 # runs, while render_width, resources or validation settings do not).
 RUN_SETTINGS = ";".join(f"{k}={SET[k]}" for k in ("particles", "seed", "time_scale", "safety", "cycles",

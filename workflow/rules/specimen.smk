@@ -18,14 +18,17 @@ rule specimen:
         mhdem=MHDEM,
         profile=PROFILE_FILE,
         settings=RUN_SETTINGS,
-    threads: THREADS
+    # Every other run waits for this one, so its threads would idle otherwise; and it runs alone,
+    # so its threads spin at the barriers rather than sleep (passive waits cost more than the
+    # work at these sizes, docs/performance.md).
+    threads: SPECIMEN_THREADS
     resources:
         mem_mb=SET["resources"]["mem_mb"],
         runtime=SET["resources"]["runtime_min"],
     shell:
         "{params.py} {params.make_scene} specimen {output.scene} --study {input.study} "
         "--profile {params.profile} && "
-        "OMP_NUM_THREADS={threads} OMP_WAIT_POLICY=passive {params.mhdem} run {output.scene} "
+        "OMP_NUM_THREADS={threads} {params.mhdem} run {output.scene} "
         "-o {output.h5} --threads {threads} > {log} 2>&1"
 
 

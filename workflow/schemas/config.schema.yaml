@@ -16,7 +16,7 @@ properties:
   settings:
     type: object
     required: [name, particles, seed, time_scale, safety, cycles, monotonic_max_strain, series_every,
-               max_steps, cycles_used_from, threads, prioritize, render_width, validation, resources,
+               max_steps, cycles_used_from, threads, specimen_threads, prioritize, render_width, validation, resources,
                accuracy]
     additionalProperties: false
     properties:
@@ -57,6 +57,7 @@ properties:
           shear: {type: integer, minimum: 1}
       cycles_used_from: {type: integer, minimum: 1}
       threads: {type: integer, minimum: 1}
+      specimen_threads: {type: integer, minimum: 1}
       prioritize:
         type: array
         items: {type: string, pattern: "^[A-Za-z0-9_./-]+[.]h5$"}

@@ -113,11 +113,12 @@ struct Snapshot {
 struct Provenance {
   std::string code_version; // git describe
   std::uint64_t seed = 0;
-  int threads = 1;
+  int threads = 1;        // --threads: the bound on the step loops' team
   std::string start_time; // ISO 8601 UTC
   std::string host;
   std::string scene_file;
   std::string command_line;
+  std::int64_t min_disks_per_thread = 1500; // --min-disks-per-thread (core/thread_team.hpp)
 };
 
 class ResultSink {

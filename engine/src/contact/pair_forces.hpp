@@ -16,6 +16,7 @@
 #include "contact/pair_kinematics.hpp"
 #include "contact/unbonded_law.hpp"
 #include "core/particle_set.hpp"
+#include "core/thread_team.hpp"
 #include "core/walls.hpp"
 
 namespace mhdem::contact {
@@ -50,7 +51,7 @@ inline void prepare_pair_constants(const ParticleSet& p, ContactStore& c,
   const std::int64_t n = static_cast<std::int64_t>(c.size());
   c.constants.resize(c.size());
   c.needs_scalar_pass.assign(c.size(), 0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) num_threads(thread_team(p.size()))
   for (std::int64_t q = 0; q < n; ++q) c.constants.set(q, pair_constants(p, c.i[q], c.j[q], k));
 }
 
@@ -340,12 +341,16 @@ bool pair_forces_vector_pass(const PairKernelView& v, std::int64_t begin, std::i
       // touching pairs a step, docs/performance.md round 7). Here only whether it does
       // (normal_kink_work's own test; an opening pair: whether it touched); the work itself after
       // the pass (pair_kink_work), which reads delta_max before the step from w_kink.
-      const double increment = approach_rate * dt, old_overlap = overlap - increment;
+      // The new force is fn_spring: normal_force_at(overlap, dmax_old, ...) is the same call on
+      // the same arguments (a touching pair has overlap >= 0, and at 0 both give 0). Written as
+      // that call, with the increment named apart, the loop was not vectorised at all in the 8
+      // Energy instantiations (GCC 12: "no vectype for stmt"; docs/performance.md, round 9);
+      // the test pair_pass_vectorised reads the compiler's report.
+      const double old_overlap = overlap - approach_rate * dt;
+      const double f_old = normal_force_at(old_overlap, dmax_old, kn, kun);
       const bool kinks =
           apart ? dmax_old > 0.0
-                : straddles_normal_kink(old_overlap, overlap,
-                                        normal_force_at(old_overlap, dmax_old, kn, kun),
-                                        normal_force_at(overlap, dmax_old, kn, kun), dmax_old);
+                : straddles_normal_kink(old_overlap, overlap, f_old, fn_spring, dmax_old);
       w_kink[q] = kinks ? dmax_old : 0.0;
       flag = keep ? ContactStore::kStaleConstants : kinks ? ContactStore::kKinkWork : 0;
     }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/thread_team.hpp"
+
 namespace mhdem {
 
 namespace {
@@ -81,7 +83,7 @@ NeighbourPairs find_neighbour_pairs(const ParticleSet& p, double skin) {
         }
       }
   };
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) num_threads(thread_team(p.size()))
   for (std::size_t a = 0; a < n; ++a) {
     std::int32_t k = 0;
     visit(a, [&](std::int32_t) { ++k; });
@@ -91,7 +93,7 @@ NeighbourPairs find_neighbour_pairs(const ParticleSet& p, double skin) {
   NeighbourPairs out;
   out.i.resize(count[n]);
   out.j.resize(count[n]);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) num_threads(thread_team(p.size()))
   for (std::size_t a = 0; a < n; ++a) {
     std::int32_t k = count[a];
     visit(a, [&](std::int32_t b) {

@@ -494,6 +494,8 @@ void Hdf5Writer::begin(const std::string& resolved_config, const Provenance& pro
                                where);
       w.write_scalar_attribute(g.get(), "threads", H5T_STD_I32LE, H5T_NATIVE_INT,
                                &provenance.threads, where);
+      w.write_scalar_attribute(g.get(), "min_disks_per_thread", H5T_STD_I64LE, H5T_NATIVE_INT64,
+                               &provenance.min_disks_per_thread, where);
     }
 
     {

@@ -7,6 +7,7 @@
 
 #include "contact/restitution.hpp"
 #include "core/cell_grid.hpp"
+#include "core/thread_team.hpp"
 #include "core/timestep.hpp"
 
 namespace mhdem {
@@ -155,7 +156,9 @@ bool Simulation::neighbours_stale() const {
     if (std::abs(walls.position[w] - wall_at_build_[w]) > 0.5 * skin_) return true;
   const std::int64_t n = static_cast<std::int64_t>(particles.size());
   bool stale = false;
-#pragma omp parallel for reduction(|| : stale) schedule(static)
+#pragma omp parallel for reduction(||                                                              \
+                                   : stale) schedule(static)                                       \
+    num_threads(thread_team(particles.size()))
   for (std::int64_t i = 0; i < n; ++i) {
     const double dx = particles.x[i] - x_at_build_[i], dy = particles.y[i] - y_at_build_[i];
     stale = stale || (dx * dx + dy * dy > limit2);
@@ -185,7 +188,7 @@ void Simulation::compute_forces() {
   }
   // Each kernel ends with a barrier (an omp for's implicit one, or the bond pass's own), so the
   // master's laps see every thread done.
-#pragma omp parallel
+#pragma omp parallel num_threads(thread_team(particles.size()))
   {
     pipeline_.pair_kernel(args);
     if (with_bonds) {
@@ -269,6 +272,7 @@ void Simulation::finish_adding_bonds() {
 void Simulation::step() {
   ParticleSet& p = particles;
   const std::int64_t n = static_cast<std::int64_t>(p.size());
+  const int team = thread_team(p.size());
   const double h = 0.5 * dt_;
   const double alpha = local_damping_;
   // Velocity Verlet: half kick, drift (the forces of the previous step are the current ones).
@@ -277,7 +281,7 @@ void Simulation::step() {
   const double* const xb = x_at_build_.data();
   const double* const yb = y_at_build_.data();
   bool moved = false;
-#pragma omp parallel for reduction(|| : moved) schedule(static)
+#pragma omp parallel for reduction(|| : moved) schedule(static) num_threads(team)
   for (std::int64_t i = 0; i < n; ++i) {
     p.vx[i] += h * p.fx[i] * p.inv_mass[i];
     p.vy[i] += h * p.fy[i] * p.inv_mass[i];
@@ -321,7 +325,7 @@ void Simulation::step() {
     damping_fx_.resize(p.size());
     damping_fy_.resize(p.size());
     damping_t_.resize(p.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) num_threads(team)
     for (std::int64_t i = 0; i < n; ++i) {
       damping_fx_[i] = -alpha * std::abs(p.fx[i]) * ((p.vx[i] > 0.0) - (p.vx[i] < 0.0));
       damping_fy_[i] = -alpha * std::abs(p.fy[i]) * ((p.vy[i] > 0.0) - (p.vy[i] < 0.0));
@@ -333,7 +337,7 @@ void Simulation::step() {
   } else if (alpha > 0.0) {
     // Non-viscous local damping: each force component reduced by alpha|F| against the velocity;
     // the second half kick in the same pass.
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) num_threads(team)
     for (std::int64_t i = 0; i < n; ++i) {
       p.fx[i] -= alpha * std::abs(p.fx[i]) * ((p.vx[i] > 0.0) - (p.vx[i] < 0.0));
       p.fy[i] -= alpha * std::abs(p.fy[i]) * ((p.vy[i] > 0.0) - (p.vy[i] < 0.0));
@@ -346,7 +350,7 @@ void Simulation::step() {
     damping_fx_.clear();
   }
   if (!(alpha > 0.0) || pipeline_.energy) {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) num_threads(team)
     for (std::int64_t i = 0; i < n; ++i) {
       p.vx[i] += h * p.fx[i] * p.inv_mass[i];
       p.vy[i] += h * p.fy[i] * p.inv_mass[i];
@@ -423,7 +427,7 @@ measure::ContactWorkSums contact_work(const ParticleSet& p, const ContactSlots& 
   const std::size_t count = (c.size + kWorkBlock - 1) / kWorkBlock;
   blocks.resize(count); // grows with the contact list only
   const auto n = static_cast<std::int64_t>(count);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) num_threads(thread_team(p.size()))
   for (std::int64_t b = 0; b < n; ++b) {
     const std::size_t begin = static_cast<std::size_t>(b) * kWorkBlock;
     blocks[b] = stretch_work(p, c, begin, std::min(c.size, begin + kWorkBlock), dt);

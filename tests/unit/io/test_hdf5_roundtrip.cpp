@@ -108,6 +108,7 @@ Provenance provenance() {
   p.host = "testhost";
   p.scene_file = "/some/scene.yaml";
   p.command_line = "mhdem run /some/scene.yaml --set seed=7";
+  p.min_disks_per_thread = 700;
   return p;
 }
 
@@ -360,6 +361,9 @@ TEST_F(Hdf5Io, RoundTripIsBitwiseExact) {
   int threads = 0;
   prov.openAttribute("threads").read(H5::PredType::NATIVE_INT, &threads);
   EXPECT_EQ(threads, expected.threads);
+  std::int64_t min_disks = 0;
+  prov.openAttribute("min_disks_per_thread").read(H5::PredType::NATIVE_INT64, &min_disks);
+  EXPECT_EQ(min_disks, 700);
 
   const H5::Group summary = f.openGroup("summary");
   EXPECT_EQ(summary.getNumAttrs(), 3);

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "core/particle_generator.hpp"
+#include "core/thread_team.hpp"
 #include "mhdem/errors.hpp"
 #include "sim/stage_runner.hpp"
 #include "support/memory_sink.hpp"
@@ -79,6 +80,7 @@ std::vector<double> state_after_compression(int threads) {
   omp_set_num_threads(threads);
   const Scene s = compress_scene();
   Simulation sim(s, generate_particles(s.particles, s.box, 4));
+  EXPECT_EQ(thread_team(sim.particles.size()), threads); // the loops really run on `threads`
   sim.walls.velocity = s.stages[0].wall_velocity;
   sim.set_local_damping(0.7);
   sim.advance(5000); // several neighbour rebuilds and thousands of contacts
@@ -90,9 +92,12 @@ std::vector<double> state_after_compression(int threads) {
 }
 
 TEST(Determinism, BitwiseIdenticalForOneAndTwoThreads) {
+  // The scene's disks are too few for two threads by default (thread_team): both are used here.
+  set_min_disks_per_thread(1);
   const std::vector<double> one = state_after_compression(1);
   const std::vector<double> two = state_after_compression(2);
   omp_set_num_threads(1);
+  set_min_disks_per_thread(kDefaultMinDisksPerThread);
   ASSERT_EQ(one.size(), two.size());
   for (std::size_t k = 0; k < one.size(); ++k) ASSERT_EQ(one[k], two[k]) << k; // bitwise
 }
