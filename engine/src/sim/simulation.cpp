@@ -155,10 +155,9 @@ bool Simulation::neighbours_stale() const {
   for (int w = 0; w < kWallCount; ++w)
     if (std::abs(walls.position[w] - wall_at_build_[w]) > 0.5 * skin_) return true;
   const std::int64_t n = static_cast<std::int64_t>(particles.size());
+  const int team = thread_team(particles.size());
   bool stale = false;
-#pragma omp parallel for reduction(||                                                              \
-                                   : stale) schedule(static)                                       \
-    num_threads(thread_team(particles.size()))
+#pragma omp parallel for reduction(|| : stale) schedule(static) num_threads(team)
   for (std::int64_t i = 0; i < n; ++i) {
     const double dx = particles.x[i] - x_at_build_[i], dy = particles.y[i] - y_at_build_[i];
     stale = stale || (dx * dx + dy * dy > limit2);
