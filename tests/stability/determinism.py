@@ -44,9 +44,10 @@ def run(mhdem, work, name, text, threads):
     subprocess.run([mhdem, "run", scene, "-o", out, "--quiet", "--threads", str(threads),
                     "--min-disks-per-thread", "1"],
                    check=True, env=dict(os.environ, OMP_NUM_THREADS=str(threads), OMP_WAIT_POLICY="PASSIVE"))
-    with h5py.File(out, "r") as f:  # 400 disks, 1 disk a thread at least: a team of `threads`
+    with h5py.File(out, "r") as f:  # 1 disk a thread at least: a team of `threads`
         prov = f["provenance"].attrs
-        team = min(int(prov["threads"]), 400 // int(prov["min_disks_per_thread"]))
+        disks = f["snapshots/0/particles/x"].shape[0]
+        team = min(int(prov["threads"]), disks // int(prov["min_disks_per_thread"]))
     assert team == threads, f"{out}: /provenance: expected a team of {threads}, got {team}"
     return out, time.monotonic() - start
 

@@ -14,6 +14,7 @@
 #include "core/thread_team.hpp"
 #include "sim/simulation.hpp"
 #include "support/test_scene.hpp"
+#include "support/thread_settings.hpp"
 
 namespace mhdem {
 namespace {
@@ -92,6 +93,7 @@ TEST(EnergyValidation, FrictionalDampedSystemBalancesWithSlipAndLocalDamping) {
 TEST(EnergyValidation, ResultsDoNotDependOnTheThreadCount) {
   const Scene s = dashpot_scene();
   measure::EnergyLedger ledgers[2];
+  const test::SavedThreadSettings saved;
   set_min_disks_per_thread(1); // a few disks: two threads only when every one may have one
   for (int t = 0; t < 2; ++t) {
     omp_set_num_threads(t == 0 ? 1 : 2);
@@ -100,8 +102,6 @@ TEST(EnergyValidation, ResultsDoNotDependOnTheThreadCount) {
     sim.advance(3000);
     ledgers[t] = sim.energy;
   }
-  omp_set_num_threads(1);
-  set_min_disks_per_thread(kDefaultMinDisksPerThread);
   EXPECT_EQ(ledgers[0].dashpot_normal, ledgers[1].dashpot_normal); // bitwise
   EXPECT_EQ(ledgers[0].dashpot_tangential, ledgers[1].dashpot_tangential);
 }

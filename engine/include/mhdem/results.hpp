@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mhdem/scene.hpp"
+#include "mhdem/thread_defaults.hpp"
 
 namespace mhdem {
 
@@ -118,7 +119,7 @@ struct Provenance {
   std::string host;
   std::string scene_file;
   std::string command_line;
-  std::int64_t min_disks_per_thread = 1500; // --min-disks-per-thread (core/thread_team.hpp)
+  std::int64_t min_disks_per_thread = kDefaultMinDisksPerThread; // --min-disks-per-thread
 };
 
 class ResultSink {

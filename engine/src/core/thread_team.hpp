@@ -10,9 +10,9 @@
 #include <cstddef>
 #include <cstdint>
 
-namespace mhdem {
+#include "mhdem/thread_defaults.hpp"
 
-inline constexpr std::int64_t kDefaultMinDisksPerThread = 1500;
+namespace mhdem {
 
 // Disks each thread needs at least (>= 1). Process-wide, like the OpenMP thread count it limits;
 // set once by `mhdem run/bench --min-disks-per-thread` or by a test before the run.

@@ -5,6 +5,7 @@
 #include <omp.h>
 
 #include "core/thread_team.hpp"
+#include "support/thread_settings.hpp"
 
 namespace mhdem {
 namespace {
@@ -26,7 +27,7 @@ TEST(ThreadTeam, NeverBelowOneThread) {
 }
 
 TEST(ThreadTeam, FollowsTheOpenMpBoundAndTheProcessSetting) {
-  const std::int64_t saved = min_disks_per_thread();
+  const test::SavedThreadSettings saved;
   omp_set_num_threads(2);
   set_min_disks_per_thread(1);
   EXPECT_EQ(thread_team(400), 2);
@@ -34,7 +35,6 @@ TEST(ThreadTeam, FollowsTheOpenMpBoundAndTheProcessSetting) {
   EXPECT_EQ(thread_team(400), 1);
   set_min_disks_per_thread(0); // clamped to 1
   EXPECT_EQ(min_disks_per_thread(), 1);
-  set_min_disks_per_thread(saved);
   omp_set_num_threads(1);
   EXPECT_EQ(thread_team(600000), 1);
 }

@@ -11,6 +11,7 @@
 #include "sim/stage_runner.hpp"
 #include "support/memory_sink.hpp"
 #include "support/test_scene.hpp"
+#include "support/thread_settings.hpp"
 
 namespace mhdem {
 namespace {
@@ -93,11 +94,10 @@ std::vector<double> state_after_compression(int threads) {
 
 TEST(Determinism, BitwiseIdenticalForOneAndTwoThreads) {
   // The scene's disks are too few for two threads by default (thread_team): both are used here.
+  const test::SavedThreadSettings saved;
   set_min_disks_per_thread(1);
   const std::vector<double> one = state_after_compression(1);
   const std::vector<double> two = state_after_compression(2);
-  omp_set_num_threads(1);
-  set_min_disks_per_thread(kDefaultMinDisksPerThread);
   ASSERT_EQ(one.size(), two.size());
   for (std::size_t k = 0; k < one.size(); ++k) ASSERT_EQ(one[k], two[k]) << k; // bitwise
 }
