@@ -75,7 +75,9 @@ public:
   std::vector<PairLoad> load;
   std::vector<double> normal_force; // bond part F_n^b, compression + [N]
   std::vector<double> normal_strain_rate, shear_strain_rate;
-  std::vector<BondBreak> broke; // set by the force pass in the step a bond breaks
+  // Set by the force pass in the step a bond breaks, intact otherwise: the pass writes only the
+  // bonds that break, and remove_broken drops them (add and remove_broken keep the others intact).
+  std::vector<BondBreak> broke;
   // Force pass scratch: 1 where the strength bound could not clear the bond this step.
   std::vector<std::int32_t> needs_exact_check; // int32: the vectorised pass's lane width
   // Energy kernels only: the dashpot parts the bond pass adds while the disks are apart.

@@ -161,11 +161,12 @@ struct ExactCheckArgs {
 };
 
 // The strength bound over bonds [begin, end), their forces written: flags in needs_exact_check
-// the bonds it cannot clear. Vectorised, in grid mode too (each bond's floor branch-free). Not
-// inlined into the force pass: there GCC 12 contracted the force loop's expressions into FMAs
-// differently in its vector body and its scalar remainder (BondPass.* caught it).
+// the bonds it cannot clear, and says whether there were any. Vectorised, in grid mode too (each
+// bond's floor branch-free). Not inlined into the force pass: there GCC 12 contracted the force
+// loop's expressions into FMAs differently in its vector body and its scalar remainder
+// (BondPass.* caught it).
 template <bool PerBondFloor>
-[[gnu::noinline]] void flag_exact_checks(BondStore& b, std::int64_t begin, std::int64_t end,
+[[gnu::noinline]] bool flag_exact_checks(BondStore& b, std::int64_t begin, std::int64_t end,
                                          const ExactCheckArgs& g) {
   const double *const fn = b.normal_force.data(), *const fs = b.shear_force.data(),
                       *const m = b.moment.data(), *const width = b.width.data(),
@@ -181,7 +182,8 @@ template <bool PerBondFloor>
   const double* const table = g.floor_table;
   const double lz = g.lz, inv_lz = g.inv_lz, log10_min_rate = g.log10_min_rate, n_phi = g.n_phi;
   const bool bound = g.bound;
-#pragma omp simd
+  std::int32_t any_flagged = 0;
+#pragma omp simd reduction(| : any_flagged)
   for (std::int64_t q = begin; q < end; ++q) {
     bool cleared;
     if constexpr (PerBondFloor)
@@ -193,20 +195,22 @@ template <bool PerBondFloor>
       cleared = surely_intact(fn[q], fs[q], m[q], width[q] * lz, inv_width[q] * inv_lz, shared,
                               shear_factor[q], rolling_factor[q], table);
     exact[q] = !cleared;
+    any_flagged |= exact[q];
   }
+  return any_flagged != 0;
 }
 
 // The exact strength (log10, log, pow) of the bonds [begin, end) that flag_exact_checks flagged:
-// zeroes the force of those that break and says how in `broke` (intact for every other bond).
-// Each bond's outcome depends on its own columns only, so it is evaluated right after its chunk
-// (still in L1), on the thread that wrote it. Not inlined, as flag_exact_checks.
+// zeroes the force of those that break and says how in `broke` (the others are left intact: the
+// store keeps `broke` intact but in the step a bond breaks). Each bond's outcome depends on its
+// own columns only, so it is evaluated right after its chunk (still in L1), on the thread that
+// wrote it. Not inlined, as flag_exact_checks.
 template <bool Energy, bool PerBondFloor>
 [[gnu::noinline]] void break_flagged_bonds(const BondForceArgs& a, std::int64_t begin,
                                            std::int64_t end) {
   BondStore& b = *a.bonds;
   const BondStrengthLaw& law = *a.law;
   for (std::int64_t q = begin; q < end; ++q) {
-    b.broke[q] = BondBreak::intact;
     if (!b.needs_exact_check[q]) continue;
     const double sigma_w = PerBondFloor ? a.bond_water_pressure[q] : a.water_pressure;
     const double normal_rate = b.normal_strain_rate[q], shear_rate = b.shear_strain_rate[q];
@@ -335,8 +339,9 @@ void bond_forces_pass(const BondForceArgs& a) {
       load[q].torque[0] = ri * f_shear + moment;
       load[q].torque[1] = rj * f_shear - moment;
     }
-    flag_exact_checks<PerBondFloor>(b, chunk, chunk_end, checks);
-    break_flagged_bonds<Energy, PerBondFloor>(a, chunk, chunk_end);
+    // Most chunks have no bond near its strength: nothing to evaluate exactly.
+    if (flag_exact_checks<PerBondFloor>(b, chunk, chunk_end, checks))
+      break_flagged_bonds<Energy, PerBondFloor>(a, chunk, chunk_end);
   }
 #pragma omp barrier
 }

@@ -219,9 +219,11 @@ void Simulation::compute_forces() {
 }
 
 void Simulation::handle_bond_breakage() {
-  bool any = false;
-  for (const contact::BondBreak b : bonds.broke) any = any || b != contact::BondBreak::intact;
-  if (!any) return;
+  // An OR over the bytes (intact is 0), which the compiler vectorises; the short-circuit form
+  // was a byte per cycle, every step (1.4 % of a bonded step with the ledger).
+  std::uint8_t any = 0;
+  for (const contact::BondBreak b : bonds.broke) any |= static_cast<std::uint8_t>(b);
+  if (any == 0) return;
   for (std::size_t q = 0; q < bonds.size(); ++q) {
     if (bonds.broke[q] == contact::BondBreak::intact) continue;
     const std::int32_t i = bonds.i[q], j = bonds.j[q];
