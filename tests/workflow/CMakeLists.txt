@@ -88,6 +88,14 @@ add_test(NAME workflow_smoke_accuracy_outputs
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_accuracy.py outputs ${PROJECT_SOURCE_DIR} smoke)
 set_tests_properties(workflow_smoke_accuracy_outputs PROPERTIES LABELS workflow_smoke TIMEOUT 300
   FIXTURES_REQUIRED workflow_accuracy)
+# accuracy_knobs (the sweep without its reference run): its runs are the sweep's, so after it
+# only its table runs; then its CSV and figure, with the same trend checks.
+add_smoke_target_test(workflow_smoke_accuracy_knobs_run accuracy_knobs
+  FIXTURES_REQUIRED workflow_accuracy FIXTURES_SETUP workflow_accuracy_knobs)
+add_test(NAME workflow_smoke_accuracy_knobs_outputs
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_accuracy.py knobs ${PROJECT_SOURCE_DIR} smoke)
+set_tests_properties(workflow_smoke_accuracy_knobs_outputs PROPERTIES LABELS workflow_smoke
+  TIMEOUT 300 FIXTURES_REQUIRED workflow_accuracy_knobs)
 
 # The SLURM profile (issue 8): a one-node cluster on localhost (scripts/slurm-local, started and
 # stopped by fixtures, so it is stopped even when the run fails) builds `validation` again, each

@@ -1,8 +1,11 @@
 #!/usr/bin/python3
 """Checks of the accuracy_cost sweep (issue 9).
 
-usage: check_accuracy.py dryrun ROOT BUILD PROFILE   the dry run lists every run of the sweep
+usage: check_accuracy.py dryrun ROOT BUILD PROFILE   the dry runs list every run of the sweep
+                                                     (accuracy_cost, and accuracy_knobs without
+                                                     the reference run)
        check_accuracy.py outputs ROOT PROFILE        after a run: the CSV, the figure, the trends
+       check_accuracy.py knobs ROOT PROFILE          the same for accuracy_knobs' CSV and figure
 
 The trend check: along each knob's list (from its most accurate value to its least), the
 deviation of every output from the knob's own most accurate point (dev_*, in units of the
@@ -41,10 +44,12 @@ def settings(root, profile):
     return load(os.path.join(root, "configs", "profiles", f"{profile}.yaml"))["accuracy"]
 
 
-def unique_runs(acc):
+def unique_runs(acc, reference=True):
     """The distinct runs the sweep needs, computed from the profile independently of the rules."""
     base = acc["base"]
-    runs = {tuple(sorted(base.items())), tuple(sorted({k: v[0] for k, v in acc["knobs"].items()}.items()))}
+    runs = {tuple(sorted(base.items()))}
+    if reference:
+        runs.add(tuple(sorted({k: v[0] for k, v in acc["knobs"].items()}.items())))
     for k, values in acc["knobs"].items():
         runs |= {tuple(sorted(dict(base, **{k: v}).items())) for v in values}
     runs.add(tuple(sorted(dict(base, safety=base["safety"] * (1 + acc["floor_perturbation"])).items())))
@@ -62,6 +67,13 @@ def dryrun(root, build, profile):
     assert not bad, f"dry run accuracy_cost {profile}: expected/got {bad}"
     print(f"dry run accuracy_cost {profile}: {want['accuracy_run']} runs, "
           f"{want['accuracy_specimen']} extra specimens: ok")
+    counts = dry_run_counts(root, build, profile, "accuracy_knobs")
+    want = {"accuracy_run": len(unique_runs(acc, reference=False)),
+            "accuracy_specimen": len(sizes - {profile_n}), "accuracy_knobs_table": 1,
+            "accuracy_knobs": 1}
+    bad = {k: (v, counts.get(k)) for k, v in want.items() if counts.get(k) != v}
+    assert not bad, f"dry run accuracy_knobs {profile}: expected/got {bad}"
+    print(f"dry run accuracy_knobs {profile}: {want['accuracy_run']} runs (no reference): ok")
 
 
 def number(row, key):
@@ -108,14 +120,57 @@ def outputs(root, profile):
         bad += [c for c in COLUMNS if c.startswith(("err_", "dev_")) and math.isnan(number(r, c))]
         assert not bad, f"accuracy_cost.csv: {r['knob']} {r['value']}: not finite: {bad}"
     by = {(r["knob"], r["value"]): r for r in rows}
+    ref = next(r for r in rows if r["knob"] == "reference")
+    checked = check_trends(acc, rows, lambda o, k: ref)
+    check_dashpot_share(acc, by)
+    total = sum(number(r, "wall_s") for r in {r["run"]: r for r in rows}.values())
+    print(f"accuracy_cost {profile}: {len(rows)} rows, {len({r['run'] for r in rows})} runs, "
+          f"{total:.0f} s of run wall time, {checked} trend checks monotone: ok")
+
+
+def knobs(root, profile):
+    """accuracy_knobs: the rows of accuracy_cost but the reference's, no err_*, each dev_* in
+    units of its knob's accurate-end value; the same trend and dashpot checks."""
+    acc = settings(root, profile)
+    fig = os.path.join(root, "figures", profile)
+    png = os.path.join(fig, "accuracy_knobs.png")
+    w, h = png_info(png)
+    share = not_blank(png)
+    assert w >= 600 and h >= 300 and share >= 0.01, f"{png}: {w} x {h} px, {share:.3%} drawn"
+    rows = list(csv.DictReader(open(os.path.join(fig, "accuracy_knobs.csv"))))
+    want_rows = 2 + sum(len(v) for v in acc["knobs"].values())
+    assert len(rows) == want_rows, f"accuracy_knobs.csv: {len(rows)} rows, expected {want_rows}"
+    columns = [c for c in COLUMNS if not c.startswith("err_")]
+    missing = [c for c in columns if c not in rows[0]]
+    assert not missing, f"accuracy_knobs.csv: missing columns {missing}"
+    extra = [c for c in rows[0] if c.startswith("err_") or c == "reference"]
+    assert not extra, f"accuracy_knobs.csv: columns of the reference without one: {extra}"
+    assert not any(r["knob"] == "reference" for r in rows), "accuracy_knobs.csv: a reference row"
+    for r in rows:
+        bad = [c for c in COST if not (math.isfinite(number(r, c)) and number(r, c) > 0)]
+        bad += [o for o in OUTPUTS if not math.isfinite(number(r, o)) and number(r, f"dev_{o}") != math.inf]
+        bad += [c for c in columns if c.startswith("dev_") and math.isnan(number(r, c))]
+        assert not bad, f"accuracy_knobs.csv: {r['knob']} {r['value']}: not finite: {bad}"
+    by = {(r["knob"], r["value"]): r for r in rows}
+    tops = {k: by[(k, str(acc["knobs"][k][0]))] for k in KNOBS}
+    checked = check_trends(acc, rows, lambda o, k: tops[k])
+    check_dashpot_share(acc, by)
+    print(f"accuracy_knobs {profile}: {len(rows)} rows, {checked} trend checks monotone: ok")
+
+
+def check_trends(acc, rows, scale_row):
+    """Along each knob, dev_* does not shrink away from the accurate end, to within the chaos
+    floor in the same units (scale_row(output, knob): the row whose value the dev_* are in units
+    of). Returns how many steps were checked."""
+    by = {(r["knob"], r["value"]): r for r in rows}
     base = next(r for r in rows if r["knob"] == "base")
     floor = next(r for r in rows if r["knob"] == "floor")
-    ref = next(r for r in rows if r["knob"] == "reference")
     problems, checked = [], 0
     for o in OUTPUTS:
-        scale = max(abs(number(ref, o)), 1.0) if o == "bonds_broken" else abs(number(ref, o))
-        tol = FLOOR_FACTOR * abs(number(floor, o) - number(base, o)) / scale
         for k in KNOBS:
+            x = number(scale_row(o, k), o)
+            scale = max(abs(x), 1.0) if o == "bonds_broken" else abs(x)
+            tol = FLOOR_FACTOR * abs(number(floor, o) - number(base, o)) / scale
             values = acc["knobs"][k]
             devs = [number(by[(k, str(v))], f"dev_{o}") for v in values]
             assert devs[0] == 0.0, f"{k}: the accurate end deviates from itself: {devs[0]}"
@@ -129,11 +184,9 @@ def outputs(root, profile):
                     problems.append(f"{o} along {k}: {devs[a]:.4g} -> {devs[a + 1]:.4g}")
     assert checked > 0, "no knob with three values: the trend check would check nothing"
     assert not problems, f"deviations that shrink away from the accurate end: {problems}"
-    check_dashpot_share(acc, by)
-    total = sum(number(r, "wall_s") for r in {r["run"]: r for r in rows}.values())
-    print(f"accuracy_cost {profile}: {len(rows)} rows, {len({r['run'] for r in rows})} runs, "
-          f"{total:.0f} s of run wall time, {checked} trend checks monotone: ok")
+    return checked
 
 
 if __name__ == "__main__":
-    {"dryrun": lambda: dryrun(*sys.argv[2:5]), "outputs": lambda: outputs(*sys.argv[2:4])}[sys.argv[1]]()
+    {"dryrun": lambda: dryrun(*sys.argv[2:5]), "outputs": lambda: outputs(*sys.argv[2:4]),
+     "knobs": lambda: knobs(*sys.argv[2:4])}[sys.argv[1]]()

@@ -3,7 +3,8 @@
 # of q_f,MHBS) swept one numerical knob at a time around the profile's settings, plus the
 # reference (every knob at its most accurate value) and the chaos floor (the base with the time
 # step changed by accuracy.floor_perturbation: what no knob can resolve). Runs with identical
-# settings are one run. Target: accuracy_cost (not part of `all`: on the paper profile it is long).
+# settings are one run. Targets: accuracy_cost (not part of `all`: on the paper profile it is
+# long) and accuracy_knobs (the same without the reference run: each knob against its own end).
 wildcard_constraints:
     n="[0-9]+",
     ts="[0-9.e+]+",
@@ -17,6 +18,15 @@ rule accuracy_cost:
     input:
         f"{FIG}/accuracy_cost.png",
         f"{FIG}/accuracy_cost.csv",
+
+
+rule accuracy_knobs:
+    """The sweep without its reference (figures/<profile>/accuracy_knobs.{png,csv}): each knob's
+    deviation from its own most accurate point. The reference, every knob at its accurate end at
+    once, is most of the paper sweep's time (docs/accuracy.md); this target needs every other run."""
+    input:
+        f"{FIG}/accuracy_knobs.png",
+        f"{FIG}/accuracy_knobs.csv",
 
 
 rule accuracy_specimen:
@@ -83,6 +93,24 @@ rule accuracy_run:
         "-o {output.h5} --threads {threads} --timings > {log} 2>&1"
 
 
+rule accuracy_knobs_table:
+    input:
+        [f"{RES}/accuracy/run_{r}.h5" for r in ACC_KNOB_RUNS],
+    output:
+        csv=f"{FIG}/accuracy_knobs.csv",
+        png=f"{FIG}/accuracy_knobs.png",
+    log:
+        f"{LOGS}/accuracy_knobs.log",
+    params:
+        libdir=SCRIPTS,
+        table=ACC_KNOB_TABLE,
+        cycles_used_from=SET["cycles_used_from"],
+        profile=PROFILE,
+        reference=False,
+    script:
+        "../scripts/accuracy_cost.py"
+
+
 rule accuracy_table:
     input:
         [f"{RES}/accuracy/run_{r}.h5" for r in ACC_RUNS],
@@ -96,5 +124,6 @@ rule accuracy_table:
         table=ACC_TABLE,
         cycles_used_from=SET["cycles_used_from"],
         profile=PROFILE,
+        reference=True,
     script:
         "../scripts/accuracy_cost.py"

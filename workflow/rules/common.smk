@@ -170,6 +170,10 @@ for _a, _b in itertools.combinations({repr(sorted(v.items())): v for _, _, v in 
                          "expected knob values that differ in their first 6 significant digits")
 ACC_RUNS = sorted({acc_run_id(v) for _, _, v in ACC_ROWS})
 ACC_TABLE = ";".join(f"{k}|{x}|{acc_run_id(v)}" for k, x, v in ACC_ROWS)
+# accuracy_knobs: every row but the reference (whose run is needed only if another row has it)
+ACC_KNOB_ROWS = [r for r in ACC_ROWS if r[0] != "reference"]
+ACC_KNOB_RUNS = sorted({acc_run_id(v) for _, _, v in ACC_KNOB_ROWS})
+ACC_KNOB_TABLE = ";".join(f"{k}|{x}|{acc_run_id(v)}" for k, x, v in ACC_KNOB_ROWS)
 
 
 def acc_specimen(n):

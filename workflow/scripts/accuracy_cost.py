@@ -4,6 +4,9 @@ lambda_d, the peak excess pore pressure and the number of bonds broken in the cy
 (err_*), and from the same knob's most accurate point (dev_*, the convergence along the knob),
 and the dashpots' share of the energy dissipated in the cycles used (physics.md §7.3: the part
 of lambda_d that scales with the loading rate).
+Without the reference (params.reference false: accuracy_knobs.{csv,png}) there are no err_*, the
+dev_* are in units of the knob's own accurate-end value, and the figure draws each knob's dev_*
+against wall time.
 A run that completes no cycle (the sample failed) has no E_d or lambda_d: its error is inf."""
 import csv
 import math
@@ -77,23 +80,26 @@ for row in rows:
         path = next(p for p in snakemake.input if os.path.basename(p) == f"run_{row['run']}.h5")
         cache[row["run"]] = measure(path, snakemake.params.cycles_used_from)
     row.update(cache[row["run"]])
-ref = next(r for r in rows if r["knob"] == "reference")
+WITH_REFERENCE = bool(snakemake.params.reference)
+ref = next(r for r in rows if r["knob"] == "reference") if WITH_REFERENCE else None
 first_of_knob = {}
 for row in rows:
     first_of_knob.setdefault(row["knob"], row)  # each knob's list starts at its accurate end
 for row in rows:
     top = first_of_knob[row["knob"]]
     for key, _ in OUTPUTS:
-        row[f"err_{key}"] = relative_error(row[key], ref[key], key)
-        # deviation from the knob's own accurate end, in units of the reference value
-        scale = reference_scale(key, ref[key])
+        if WITH_REFERENCE:
+            row[f"err_{key}"] = relative_error(row[key], ref[key], key)
+        # deviation from the knob's own accurate end, in units of the reference value (without
+        # one: of the accurate end's own value)
+        scale = reference_scale(key, (ref or top)[key])
         row[f"dev_{key}"] = (abs(row[key] - top[key]) / scale if mhlib.finite(row[key]) and
                              mhlib.finite(top[key]) else float("inf"))
 
 cols = (["knob", "value", "run", "wall_s", "cpu_s", "steps", "dt", "cycles", "cycles_used",
          "liquefaction_cycle", "E_d", "lambda_d", "dashpot_share", "peak_du", "bonds_broken"]
-        + [f"err_{k}" for k, _ in OUTPUTS] + [f"dev_{k}" for k, _ in OUTPUTS]
-        + [f"timing_{p}_s" for p in PARTS])
+        + ([f"err_{k}" for k, _ in OUTPUTS] if WITH_REFERENCE else [])
+        + [f"dev_{k}" for k, _ in OUTPUTS] + [f"timing_{p}_s" for p in PARTS])
 COUNTS = {"steps", "cycles", "cycles_used", "bonds_broken"}
 
 
@@ -123,42 +129,79 @@ def pareto(points):
     return front
 
 
+def plot_knobs(axes, floor, base):
+    """Without a reference: each knob's deviation from its own accurate end against wall time,
+    its points joined from the accurate end outwards."""
+    for ax, (key, title) in zip(axes.flat, OUTPUTS):
+        for knob, (marker, color) in KNOB_STYLE.items():
+            sel = [r for r in rows if r["knob"] == knob][1:]  # the accurate end deviates by 0
+            xs = [r["wall_s"] for r in sel]
+            ys = [FAILED_PLOT if r[f"dev_{key}"] == float("inf") else max(r[f"dev_{key}"], ERROR_FLOOR_PLOT)
+                  for r in sel]
+            ax.plot(xs, ys, marker=marker, color=color, ms=6, lw=1.0, label=knob, zorder=3)
+            for r, x, y in zip(sel, xs, ys):
+                text = r["value"] + (" failed" if y == FAILED_PLOT else "")
+                ax.annotate(text, (x, y), textcoords="offset points", xytext=(4, 3), fontsize=7)
+        scale = reference_scale(key, base[key])
+        fb = abs(floor[key] - base[key]) / scale if scale > 0 else float("nan")
+        if mhlib.finite(fb):
+            ax.axhline(max(fb, ERROR_FLOOR_PLOT), color="0.5", lw=0.8, ls=":",
+                       label="chaos floor (base vs base with dt +0.1 %)")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("wall time of the run (s)")
+        ax.set_ylabel("relative deviation from the knob's accurate end")
+        ax.set_title(title, fontsize=10)
+        ax.grid(alpha=0.3, which="both")
+    axes.flat[0].legend(fontsize=7, loc="best")
+
+
+def plot_reference(axes, floor, base):
+    """Each point's error against the reference, against wall time; the Pareto front."""
+    for ax, (key, title) in zip(axes.flat, OUTPUTS):
+        pts = []
+        for knob, (marker, color) in KNOB_STYLE.items():
+            sel = [r for r in rows if r["knob"] == knob and r["run"] != ref["run"]]
+            xs = [r["wall_s"] for r in sel]
+            ys = [FAILED_PLOT if r[f"err_{key}"] == float("inf") else max(r[f"err_{key}"], ERROR_FLOOR_PLOT)
+                  for r in sel]
+            ax.scatter(xs, ys, marker=marker, color=color, s=46, label=knob, zorder=3)
+            for r, x, y in zip(sel, xs, ys):
+                text = r["value"] + (" failed" if y == FAILED_PLOT else "")
+                ax.annotate(text, (x, y), textcoords="offset points", xytext=(4, 3), fontsize=7)
+            pts += [(x, y) for x, y in zip(xs, ys) if mhlib.finite(x) and mhlib.finite(y)]
+        front = pareto(pts)
+        if front:
+            ax.step([p[0] for p in front], [p[1] for p in front], where="post", color="k", lw=1.0,
+                    ls="--", label="Pareto front", zorder=2)
+        ax.scatter([base["wall_s"]], [max(base[f"err_{key}"], ERROR_FLOOR_PLOT)], s=160,
+                   facecolors="none", edgecolors="k", lw=1.5, label="profile's setting", zorder=4)
+        # the floor in the same units as the errors: |floor - base| / |reference|
+        scale = reference_scale(key, ref[key])
+        fb = abs(floor[key] - base[key]) / scale if scale > 0 else float("nan")
+        if mhlib.finite(fb):
+            ax.axhline(max(fb, ERROR_FLOOR_PLOT), color="0.5", lw=0.8, ls=":",
+                       label="chaos floor (base vs base with dt +0.1 %)")
+        ax.axvline(ref["wall_s"], color="C7", lw=0.8, ls="-.", label="reference run's wall time")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("wall time of the run (s)")
+        ax.set_ylabel("relative error vs reference")
+        ax.set_title(title, fontsize=10)
+        ax.grid(alpha=0.3, which="both")
+    axes.flat[0].legend(fontsize=7, loc="best")
+
+
 fig, axes = plt.subplots(2, 2, figsize=(11, 8.5))
 floor = next(r for r in rows if r["knob"] == "floor")
 base = next(r for r in rows if r["knob"] == "base")
-for ax, (key, title) in zip(axes.flat, OUTPUTS):
-    pts = []
-    for knob, (marker, color) in KNOB_STYLE.items():
-        sel = [r for r in rows if r["knob"] == knob and r["run"] != ref["run"]]
-        xs = [r["wall_s"] for r in sel]
-        ys = [FAILED_PLOT if r[f"err_{key}"] == float("inf") else max(r[f"err_{key}"], ERROR_FLOOR_PLOT)
-              for r in sel]
-        ax.scatter(xs, ys, marker=marker, color=color, s=46, label=knob, zorder=3)
-        for r, x, y in zip(sel, xs, ys):
-            text = r["value"] + (" failed" if y == FAILED_PLOT else "")
-            ax.annotate(text, (x, y), textcoords="offset points", xytext=(4, 3), fontsize=7)
-        pts += [(x, y) for x, y in zip(xs, ys) if mhlib.finite(x) and mhlib.finite(y)]
-    front = pareto(pts)
-    if front:
-        ax.step([p[0] for p in front], [p[1] for p in front], where="post", color="k", lw=1.0,
-                ls="--", label="Pareto front", zorder=2)
-    ax.scatter([base["wall_s"]], [max(base[f"err_{key}"], ERROR_FLOOR_PLOT)], s=160,
-               facecolors="none", edgecolors="k", lw=1.5, label="profile's setting", zorder=4)
-    # the floor in the same units as the errors: |floor - base| / |reference|
-    scale = reference_scale(key, ref[key])
-    fb = abs(floor[key] - base[key]) / scale if scale > 0 else float("nan")
-    if mhlib.finite(fb):
-        ax.axhline(max(fb, ERROR_FLOOR_PLOT), color="0.5", lw=0.8, ls=":",
-                   label="chaos floor (base vs base with dt +0.1 %)")
-    ax.axvline(ref["wall_s"], color="C7", lw=0.8, ls="-.", label="reference run's wall time")
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel("wall time of the run (s)")
-    ax.set_ylabel("relative error vs reference")
-    ax.set_title(title, fontsize=10)
-    ax.grid(alpha=0.3, which="both")
-axes.flat[0].legend(fontsize=7, loc="best")
-fig.suptitle(f"What accuracy costs in time (profile {snakemake.params.profile}); errors below "
-             f"{ERROR_FLOOR_PLOT:g} drawn at {ERROR_FLOOR_PLOT:g}", fontsize=11)
+if WITH_REFERENCE:
+    plot_reference(axes, floor, base)
+    title = f"What accuracy costs in time (profile {snakemake.params.profile}); errors below"
+else:
+    plot_knobs(axes, floor, base)
+    title = (f"Each numerical knob against its own accurate end (profile "
+             f"{snakemake.params.profile}, no reference run); deviations below")
+fig.suptitle(f"{title} {ERROR_FLOOR_PLOT:g} drawn at {ERROR_FLOOR_PLOT:g}", fontsize=11)
 fig.tight_layout()
 fig.savefig(snakemake.output.png, dpi=110)
