@@ -101,24 +101,32 @@ def check_dashpot_share(acc, by):
         assert ok, f"dashpot_share along time_scale {lo:g} -> {hi:g}: x{growth:.3g}, expected x{r / 2:.3g}-x{r * r:.3g}"
 
 
-def outputs(root, profile):
+def read_table(root, profile, name, columns, fixed_rows, error):
+    """figures/<profile>/<name>.png drawn and <name>.csv with a row per knob value plus
+    fixed_rows, every column, finite costs, and an output undefined only where the run completed
+    no cycle (its `error` column, err or dev, is then inf). Returns the settings and the rows."""
     acc = settings(root, profile)
     fig = os.path.join(root, "figures", profile)
-    png = os.path.join(fig, "accuracy_cost.png")
+    png = os.path.join(fig, f"{name}.png")
     w, h = png_info(png)
     share = not_blank(png)
     assert w >= 600 and h >= 300 and share >= 0.01, f"{png}: {w} x {h} px, {share:.3%} drawn"
-    rows = list(csv.DictReader(open(os.path.join(fig, "accuracy_cost.csv"))))
-    want_rows = 3 + sum(len(v) for v in acc["knobs"].values())
-    assert len(rows) == want_rows, f"accuracy_cost.csv: {len(rows)} rows, expected {want_rows}"
-    missing = [c for c in COLUMNS if c not in rows[0]]
-    assert not missing, f"accuracy_cost.csv: missing columns {missing}"
+    rows = list(csv.DictReader(open(os.path.join(fig, f"{name}.csv"))))
+    want_rows = fixed_rows + sum(len(v) for v in acc["knobs"].values())
+    assert len(rows) == want_rows, f"{name}.csv: {len(rows)} rows, expected {want_rows}"
+    missing = [c for c in columns if c not in rows[0]]
+    assert not missing, f"{name}.csv: missing columns {missing}"
     for r in rows:
         bad = [c for c in COST if not (math.isfinite(number(r, c)) and number(r, c) > 0)]
-        # an output may be undefined only where the run completed no cycle: its errors are inf
-        bad += [o for o in OUTPUTS if not math.isfinite(number(r, o)) and number(r, f"err_{o}") != math.inf]
-        bad += [c for c in COLUMNS if c.startswith(("err_", "dev_")) and math.isnan(number(r, c))]
-        assert not bad, f"accuracy_cost.csv: {r['knob']} {r['value']}: not finite: {bad}"
+        bad += [o for o in OUTPUTS if not math.isfinite(number(r, o)) and number(r, f"{error}_{o}") != math.inf]
+        bad += [c for c in columns if c.startswith(("err_", "dev_")) and math.isnan(number(r, c))]
+        assert not bad, f"{name}.csv: {r['knob']} {r['value']}: not finite: {bad}"
+    return acc, rows
+
+
+def outputs(root, profile):
+    # rows: every knob value, the base, the floor and the reference
+    acc, rows = read_table(root, profile, "accuracy_cost", COLUMNS, 3, "err")
     by = {(r["knob"], r["value"]): r for r in rows}
     ref = next(r for r in rows if r["knob"] == "reference")
     checked = check_trends(acc, rows, lambda o, k: ref)
@@ -131,26 +139,12 @@ def outputs(root, profile):
 def knobs(root, profile):
     """accuracy_knobs: the rows of accuracy_cost but the reference's, no err_*, each dev_* in
     units of its knob's accurate-end value; the same trend and dashpot checks."""
-    acc = settings(root, profile)
-    fig = os.path.join(root, "figures", profile)
-    png = os.path.join(fig, "accuracy_knobs.png")
-    w, h = png_info(png)
-    share = not_blank(png)
-    assert w >= 600 and h >= 300 and share >= 0.01, f"{png}: {w} x {h} px, {share:.3%} drawn"
-    rows = list(csv.DictReader(open(os.path.join(fig, "accuracy_knobs.csv"))))
-    want_rows = 2 + sum(len(v) for v in acc["knobs"].values())
-    assert len(rows) == want_rows, f"accuracy_knobs.csv: {len(rows)} rows, expected {want_rows}"
     columns = [c for c in COLUMNS if not c.startswith("err_")]
-    missing = [c for c in columns if c not in rows[0]]
-    assert not missing, f"accuracy_knobs.csv: missing columns {missing}"
-    extra = [c for c in rows[0] if c.startswith("err_") or c == "reference"]
+    # rows: every knob value, the base and the floor
+    acc, rows = read_table(root, profile, "accuracy_knobs", columns, 2, "dev")
+    extra = [c for c in rows[0] if c.startswith("err_")]
     assert not extra, f"accuracy_knobs.csv: columns of the reference without one: {extra}"
     assert not any(r["knob"] == "reference" for r in rows), "accuracy_knobs.csv: a reference row"
-    for r in rows:
-        bad = [c for c in COST if not (math.isfinite(number(r, c)) and number(r, c) > 0)]
-        bad += [o for o in OUTPUTS if not math.isfinite(number(r, o)) and number(r, f"dev_{o}") != math.inf]
-        bad += [c for c in columns if c.startswith("dev_") and math.isnan(number(r, c))]
-        assert not bad, f"accuracy_knobs.csv: {r['knob']} {r['value']}: not finite: {bad}"
     by = {(r["knob"], r["value"]): r for r in rows}
     tops = {k: by[(k, str(acc["knobs"][k][0]))] for k in KNOBS}
     checked = check_trends(acc, rows, lambda o, k: tops[k])

@@ -129,6 +129,31 @@ def pareto(points):
     return front
 
 
+def plotted(row, column):
+    """Where a point sits on the log axes: failed (inf) at FAILED_PLOT, 0 at ERROR_FLOOR_PLOT."""
+    return FAILED_PLOT if row[column] == float("inf") else max(row[column], ERROR_FLOOR_PLOT)
+
+
+def label_points(ax, sel, xs, ys):
+    for r, x, y in zip(sel, xs, ys):
+        text = r["value"] + (" failed" if y == FAILED_PLOT else "")
+        ax.annotate(text, (x, y), textcoords="offset points", xytext=(4, 3), fontsize=7)
+
+
+def finish_panel(ax, key, title, floor, base, scale, ylabel):
+    """The chaos floor (|floor - base| / scale, the errors' units), log axes, labels."""
+    fb = abs(floor[key] - base[key]) / scale if scale > 0 else float("nan")
+    if mhlib.finite(fb):
+        ax.axhline(max(fb, ERROR_FLOOR_PLOT), color="0.5", lw=0.8, ls=":",
+                   label="chaos floor (base vs base with dt +0.1 %)")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("wall time of the run (s)")
+    ax.set_ylabel(ylabel)
+    ax.set_title(title, fontsize=10)
+    ax.grid(alpha=0.3, which="both")
+
+
 def plot_knobs(axes, floor, base):
     """Without a reference: each knob's deviation from its own accurate end against wall time,
     its points joined from the accurate end outwards."""
@@ -136,23 +161,11 @@ def plot_knobs(axes, floor, base):
         for knob, (marker, color) in KNOB_STYLE.items():
             sel = [r for r in rows if r["knob"] == knob][1:]  # the accurate end deviates by 0
             xs = [r["wall_s"] for r in sel]
-            ys = [FAILED_PLOT if r[f"dev_{key}"] == float("inf") else max(r[f"dev_{key}"], ERROR_FLOOR_PLOT)
-                  for r in sel]
+            ys = [plotted(r, f"dev_{key}") for r in sel]
             ax.plot(xs, ys, marker=marker, color=color, ms=6, lw=1.0, label=knob, zorder=3)
-            for r, x, y in zip(sel, xs, ys):
-                text = r["value"] + (" failed" if y == FAILED_PLOT else "")
-                ax.annotate(text, (x, y), textcoords="offset points", xytext=(4, 3), fontsize=7)
-        scale = reference_scale(key, base[key])
-        fb = abs(floor[key] - base[key]) / scale if scale > 0 else float("nan")
-        if mhlib.finite(fb):
-            ax.axhline(max(fb, ERROR_FLOOR_PLOT), color="0.5", lw=0.8, ls=":",
-                       label="chaos floor (base vs base with dt +0.1 %)")
-        ax.set_xscale("log")
-        ax.set_yscale("log")
-        ax.set_xlabel("wall time of the run (s)")
-        ax.set_ylabel("relative deviation from the knob's accurate end")
-        ax.set_title(title, fontsize=10)
-        ax.grid(alpha=0.3, which="both")
+            label_points(ax, sel, xs, ys)
+        finish_panel(ax, key, title, floor, base, reference_scale(key, base[key]),
+                     "relative deviation from the knob's accurate end")
     axes.flat[0].legend(fontsize=7, loc="best")
 
 
@@ -163,12 +176,9 @@ def plot_reference(axes, floor, base):
         for knob, (marker, color) in KNOB_STYLE.items():
             sel = [r for r in rows if r["knob"] == knob and r["run"] != ref["run"]]
             xs = [r["wall_s"] for r in sel]
-            ys = [FAILED_PLOT if r[f"err_{key}"] == float("inf") else max(r[f"err_{key}"], ERROR_FLOOR_PLOT)
-                  for r in sel]
+            ys = [plotted(r, f"err_{key}") for r in sel]
             ax.scatter(xs, ys, marker=marker, color=color, s=46, label=knob, zorder=3)
-            for r, x, y in zip(sel, xs, ys):
-                text = r["value"] + (" failed" if y == FAILED_PLOT else "")
-                ax.annotate(text, (x, y), textcoords="offset points", xytext=(4, 3), fontsize=7)
+            label_points(ax, sel, xs, ys)
             pts += [(x, y) for x, y in zip(xs, ys) if mhlib.finite(x) and mhlib.finite(y)]
         front = pareto(pts)
         if front:
@@ -176,19 +186,9 @@ def plot_reference(axes, floor, base):
                     ls="--", label="Pareto front", zorder=2)
         ax.scatter([base["wall_s"]], [max(base[f"err_{key}"], ERROR_FLOOR_PLOT)], s=160,
                    facecolors="none", edgecolors="k", lw=1.5, label="profile's setting", zorder=4)
-        # the floor in the same units as the errors: |floor - base| / |reference|
-        scale = reference_scale(key, ref[key])
-        fb = abs(floor[key] - base[key]) / scale if scale > 0 else float("nan")
-        if mhlib.finite(fb):
-            ax.axhline(max(fb, ERROR_FLOOR_PLOT), color="0.5", lw=0.8, ls=":",
-                       label="chaos floor (base vs base with dt +0.1 %)")
         ax.axvline(ref["wall_s"], color="C7", lw=0.8, ls="-.", label="reference run's wall time")
-        ax.set_xscale("log")
-        ax.set_yscale("log")
-        ax.set_xlabel("wall time of the run (s)")
-        ax.set_ylabel("relative error vs reference")
-        ax.set_title(title, fontsize=10)
-        ax.grid(alpha=0.3, which="both")
+        finish_panel(ax, key, title, floor, base, reference_scale(key, ref[key]),
+                     "relative error vs reference")
     axes.flat[0].legend(fontsize=7, loc="best")
 
 
