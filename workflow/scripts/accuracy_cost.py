@@ -140,12 +140,11 @@ def label_points(ax, sel, xs, ys):
         ax.annotate(text, (x, y), textcoords="offset points", xytext=(4, 3), fontsize=7)
 
 
-def finish_panel(ax, key, title, floor, base, scale, ylabel):
-    """The chaos floor (|floor - base| / scale, the errors' units), log axes, labels."""
+def finish_panel(ax, key, title, floor, base, scale, ylabel, floor_label):
+    """The chaos floor (|floor - base| / scale), log axes, labels."""
     fb = abs(floor[key] - base[key]) / scale if scale > 0 else float("nan")
     if mhlib.finite(fb):
-        ax.axhline(max(fb, ERROR_FLOOR_PLOT), color="0.5", lw=0.8, ls=":",
-                   label="chaos floor (base vs base with dt +0.1 %)")
+        ax.axhline(max(fb, ERROR_FLOOR_PLOT), color="0.5", lw=0.8, ls=":", label=floor_label)
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("wall time of the run (s)")
@@ -164,8 +163,11 @@ def plot_knobs(axes, floor, base):
             ys = [plotted(r, f"dev_{key}") for r in sel]
             ax.plot(xs, ys, marker=marker, color=color, ms=6, lw=1.0, label=knob, zorder=3)
             label_points(ax, sel, xs, ys)
+        # One floor for all knobs, in units of the base's value (each knob's deviations are in
+        # units of its own accurate end: the same value for safety, fluid and coupling).
         finish_panel(ax, key, title, floor, base, reference_scale(key, base[key]),
-                     "relative deviation from the knob's accurate end")
+                     "relative deviation from the knob's accurate end",
+                     "chaos floor (|base with dt +0.1 % - base| / |base|)")
     axes.flat[0].legend(fontsize=7, loc="best")
 
 
@@ -188,7 +190,7 @@ def plot_reference(axes, floor, base):
                    facecolors="none", edgecolors="k", lw=1.5, label="profile's setting", zorder=4)
         ax.axvline(ref["wall_s"], color="C7", lw=0.8, ls="-.", label="reference run's wall time")
         finish_panel(ax, key, title, floor, base, reference_scale(key, ref[key]),
-                     "relative error vs reference")
+                     "relative error vs reference", "chaos floor (base vs base with dt +0.1 %)")
     axes.flat[0].legend(fontsize=7, loc="best")
 
 
