@@ -19,31 +19,60 @@ double half_chord_primitive(double x, double r) {
 
 // integral over [a, b] (-r <= a <= b <= r) of clamp(y, -h(x), h(x)) dx, disk-centred coordinates;
 // h_a, h_b are H(a), H(b), shared by the two edges of the rectangle.
-double clamped_height_integral(double y, double a, double b, double r, double h_a, double h_b) {
+double clamped_height_integral(const DiskRowEdge& edge, double a, double b, double h_a,
+                               double h_b) {
+  const double y = edge.offset;
   const double sign = y < 0.0 ? -1.0 : 1.0;
-  if (std::abs(y) >= r) return sign * (h_b - h_a);
+  if (!edge.crosses) return sign * (h_b - h_a);
   // The line y crosses the circle at x = +-w: inside |x| <= w the clamp is y itself, outside it
   // is the circle (upper or lower half, with the sign of y).
-  const double w = std::sqrt(r * r - y * y);
+  const double w = edge.w;
   const double middle = std::max(0.0, std::min(b, w) - std::max(a, -w)) * y;
   double outer = 0.0;
-  if (a < -w) outer += (b < -w ? h_b : half_chord_primitive(-w, r)) - h_a;
-  if (b > w) outer += h_b - (a > w ? h_a : half_chord_primitive(w, r));
+  if (a < -w) outer += (b < -w ? h_b : edge.h_minus_w) - h_a;
+  if (b > w) outer += h_b - (a > w ? h_a : edge.h_plus_w);
   return middle + sign * outer;
 }
 
 } // namespace
 
+void set_disk_column_edge(double offset, double r, DiskColumnEdge& e) {
+  e.as_left = std::max(offset, -r);
+  e.as_right = std::min(offset, r);
+  e.h_as_left = half_chord_primitive(e.as_left, r);
+  // Inside the disk both clampings are the offset itself: one asin.
+  e.h_as_right = e.as_right == e.as_left ? e.h_as_left : half_chord_primitive(e.as_right, r);
+}
+
+void set_disk_row_edge(double offset, double r, DiskRowEdge& e) {
+  e.offset = offset;
+  e.crosses = std::abs(offset) < r;
+  if (!e.crosses) return;
+  e.w = std::sqrt(r * r - offset * offset);
+  e.h_plus_w = half_chord_primitive(e.w, r);
+  // H is odd, and so is its evaluation to the bit (asin is: test DiskRectangleArea.AsinIsOdd):
+  // one asin, not two.
+  e.h_minus_w = -e.h_plus_w;
+}
+
+double disk_area_between(const DiskColumnEdge& left, const DiskColumnEdge& right,
+                         const DiskRowEdge& bottom, const DiskRowEdge& top) {
+  const double a = left.as_left, b = right.as_right;
+  if (b <= a || top.offset <= bottom.offset) return 0.0;
+  const double area = clamped_height_integral(top, a, b, left.h_as_left, right.h_as_right) -
+                      clamped_height_integral(bottom, a, b, left.h_as_left, right.h_as_right);
+  return std::max(0.0, area); // rounding on a sliver must not give a negative area
+}
+
 double disk_rectangle_area(double cx, double cy, double r, const Rectangle& rect) {
   if (r <= 0.0) return 0.0;
-  const double a = std::max(rect.x_min - cx, -r);
-  const double b = std::min(rect.x_max - cx, r);
-  const double y_low = rect.y_min - cy, y_high = rect.y_max - cy;
-  if (b <= a || y_high <= y_low) return 0.0;
-  const double h_a = half_chord_primitive(a, r), h_b = half_chord_primitive(b, r);
-  const double area = clamped_height_integral(y_high, a, b, r, h_a, h_b) -
-                      clamped_height_integral(y_low, a, b, r, h_a, h_b);
-  return std::max(0.0, area); // rounding on a sliver must not give a negative area
+  DiskColumnEdge left, right;
+  DiskRowEdge bottom, top;
+  set_disk_column_edge(rect.x_min - cx, r, left);
+  set_disk_column_edge(rect.x_max - cx, r, right);
+  set_disk_row_edge(rect.y_min - cy, r, bottom);
+  set_disk_row_edge(rect.y_max - cy, r, top);
+  return disk_area_between(left, right, bottom, top);
 }
 
 } // namespace mhdem::fluid

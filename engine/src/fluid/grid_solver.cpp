@@ -24,17 +24,21 @@ constexpr double kNewtonTolerance = 1e-13;
 // of K_f (~2.4 kPa): below it the old factors contract the error by ~1e-5 per correction.
 constexpr double kRefactorizeAbove = 1e-6;
 
-// Linear interpolation between nodes 0..count-1 at unit spacing; constant beyond the ends.
-struct LinearWeights {
-  int i0, i1;
-  double t;
-};
+using LinearWeights = GridSolver::LinearWeights;
 
+// Linear interpolation between nodes 0..count-1 at unit spacing; constant beyond the ends.
 LinearWeights linear_weights(double s, int count) {
   if (count <= 1 || !(s > 0.0)) return {0, count > 1 ? 1 : 0, 0.0};
   if (s >= count - 1) return {count - 2, count - 1, 1.0};
   const int i0 = static_cast<int>(s);
   return {i0, i0 + 1, s - i0};
+}
+
+// Bilinear in a row-major field of `row` values per row.
+double bilinear(const double* field, int row, const LinearWeights& wx, const LinearWeights& wy) {
+  const auto at = [&](int ix, int iy) { return field[iy * row + ix]; };
+  return (1.0 - wy.t) * ((1.0 - wx.t) * at(wx.i0, wy.i0) + wx.t * at(wx.i1, wy.i0)) +
+         wy.t * ((1.0 - wx.t) * at(wx.i0, wy.i1) + wx.t * at(wx.i1, wy.i1));
 }
 
 // The cell (0..count-1) containing coordinate s in cell units; outside points go to the edge cell.
@@ -218,12 +222,20 @@ void GridSolver::compute_porosity(const ParticleView& particles) {
     // its rounding is ~1e-16 of the disk area).
     const int centre = inside_range ? cell_of(x, y) : -1;
     double elsewhere = 0.0;
-    for (int iy = iy0; iy <= iy1; ++iy)
-      for (int ix = ix0; ix <= ix1; ++ix) {
-        const int c = cell_index(ix, iy);
+    // The circle's values at each edge of the block once, shared by the cells on either side.
+    const int columns = ix1 - ix0 + 1, rows = iy1 - iy0 + 1;
+    if (column_edges_.size() < static_cast<std::size_t>(columns) + 1)
+      column_edges_.resize(columns + 1); // grows a few times in a run, then never
+    if (row_edges_.size() < static_cast<std::size_t>(rows) + 1) row_edges_.resize(rows + 1);
+    for (int k = 0; k <= columns; ++k)
+      set_disk_column_edge(x_edge(ix0 + k) - x, r, column_edges_[k]);
+    for (int k = 0; k <= rows; ++k) set_disk_row_edge(y_edge(iy0 + k) - y, r, row_edges_[k]);
+    for (int ky = 0; ky < rows; ++ky)
+      for (int kx = 0; kx < columns; ++kx) {
+        const int c = cell_index(ix0 + kx, iy0 + ky);
         if (c == centre) continue;
-        const double a =
-            disk_rectangle_area(x, y, r, {x_edge(ix), x_edge(ix + 1), y_edge(iy), y_edge(iy + 1)});
+        const double a = disk_area_between(column_edges_[kx], column_edges_[kx + 1], row_edges_[ky],
+                                           row_edges_[ky + 1]);
         solid[c] += a;
         elsewhere += a;
       }
@@ -476,28 +488,28 @@ void GridSolver::set_drained(bool drained, double pressure) {
 // Fluid -> particles and queries
 
 double GridSolver::interpolate_cells(const std::vector<double>& field, double x, double y) const {
-  const LinearWeights wx = linear_weights((x - box_.x_min) / dx_ - 0.5, nx_);
-  const LinearWeights wy = linear_weights((y - box_.y_min) / dy_ - 0.5, ny_);
-  const auto at = [&](int ix, int iy) { return field[cell_index(ix, iy)]; };
-  return (1.0 - wy.t) * ((1.0 - wx.t) * at(wx.i0, wy.i0) + wx.t * at(wx.i1, wy.i0)) +
-         wy.t * ((1.0 - wx.t) * at(wx.i0, wy.i1) + wx.t * at(wx.i1, wy.i1));
+  return bilinear(field.data(), nx_, linear_weights((x - box_.x_min) / dx_ - 0.5, nx_),
+                  linear_weights((y - box_.y_min) / dy_ - 0.5, ny_));
 }
 
 std::array<double, 2> GridSolver::fluid_velocity_at(double x, double y) const {
   const double sx = (x - box_.x_min) / dx_, sy = (y - box_.y_min) / dy_;
-  const auto bilinear = [&](const LinearWeights& wx, const LinearWeights& wy, int row, int offset) {
-    const auto at = [&](int ix, int iy) { return velocity_[offset + iy * row + ix]; };
-    return (1.0 - wy.t) * ((1.0 - wx.t) * at(wx.i0, wy.i0) + wx.t * at(wx.i1, wy.i0)) +
-           wy.t * ((1.0 - wx.t) * at(wx.i0, wy.i1) + wx.t * at(wx.i1, wy.i1));
-  };
-  // x-faces sit at cell edges in x and cell centres in y; y-faces the other way round.
-  const double ux =
-      bilinear(linear_weights(sx, nx_ + 1), linear_weights(sy - 0.5, ny_), nx_ + 1, 0);
-  const double uy =
-      bilinear(linear_weights(sx - 0.5, nx_), linear_weights(sy, ny_ + 1), nx_, (nx_ + 1) * ny_);
-  return {ux, uy};
+  return fluid_velocity_between(linear_weights(sx, nx_ + 1), linear_weights(sy, ny_ + 1),
+                                linear_weights(sx - 0.5, nx_), linear_weights(sy - 0.5, ny_));
 }
 
+// x-faces sit at cell edges in x and cell centres in y; y-faces the other way round.
+std::array<double, 2> GridSolver::fluid_velocity_between(const LinearWeights& edge_x,
+                                                         const LinearWeights& edge_y,
+                                                         const LinearWeights& centre_x,
+                                                         const LinearWeights& centre_y) const {
+  return {bilinear(velocity_.data(), nx_ + 1, edge_x, centre_y),
+          bilinear(velocity_.data() + (nx_ + 1) * ny_, nx_, centre_x, edge_y)};
+}
+
+// Per disk, its position in cell units and the interpolation weights once, for its cell, the
+// fluid velocity and both gradient components (the same values as cell_of, fluid_velocity_at
+// and interpolate_cells, each of which would compute them again).
 void GridSolver::particle_forces(const ParticleView& particles, std::span<double> fx,
                                  std::span<double> fy) const {
   const std::size_t count = particles.x.size();
@@ -505,9 +517,13 @@ void GridSolver::particle_forces(const ParticleView& particles, std::span<double
     throw std::invalid_argument("GridSolver::particle_forces: force spans too short");
   for (std::size_t i = 0; i < count; ++i) {
     const double x = particles.x[i], y = particles.y[i], r = particles.r[i];
-    const int c = cell_of(x, y);
+    const double sx = (x - box_.x_min) / dx_, sy = (y - box_.y_min) / dy_;
+    const int c = cell_index(clamp_to_cell(sx, nx_), clamp_to_cell(sy, ny_));
+    const LinearWeights centre_x = linear_weights(sx - 0.5, nx_);
+    const LinearWeights centre_y = linear_weights(sy - 0.5, ny_);
     const double volume = std::numbers::pi * r * r * thickness_;
-    const auto u = fluid_velocity_at(x, y);
+    const auto u = fluid_velocity_between(linear_weights(sx, nx_ + 1), linear_weights(sy, ny_ + 1),
+                                          centre_x, centre_y);
     const double slip_x = u[0] - particle_vx_[c], slip_y = u[1] - particle_vy_[c];
     const double n_drag = drag_porosity(params_.drag_porosity, porosity_[c]);
     const double beta = mixture_drag_coefficient(
@@ -516,9 +532,9 @@ void GridSolver::particle_forces(const ParticleView& particles, std::span<double
         n_drag, porosity_[c]);
     // Shares of the cell drag use the raw porosity: their sum is what the fluid receives.
     fx[i] = particle_drag(beta, slip_x, volume, porosity_[c]) -
-            volume * interpolate_cells(grad_px_, x, y);
+            volume * bilinear(grad_px_.data(), nx_, centre_x, centre_y);
     fy[i] = particle_drag(beta, slip_y, volume, porosity_[c]) -
-            volume * interpolate_cells(grad_py_, x, y);
+            volume * bilinear(grad_py_.data(), nx_, centre_x, centre_y);
   }
 }
 
@@ -547,6 +563,16 @@ double GridSolver::max_pressure() const {
 
 double GridSolver::pressure_at(double x, double y) const {
   return interpolate_cells(pressure_, x, y);
+}
+
+void GridSolver::pressure_at_midpoints(std::span<const double> x, std::span<const double> y,
+                                       std::span<const std::int32_t> a,
+                                       std::span<const std::int32_t> b,
+                                       std::span<double> out) const {
+  if (b.size() != a.size() || out.size() != a.size())
+    throw std::invalid_argument("GridSolver::pressure_at_midpoints: spans differ in length");
+  for (std::size_t k = 0; k < a.size(); ++k)
+    out[k] = interpolate_cells(pressure_, 0.5 * (x[a[k]] + x[b[k]]), 0.5 * (y[a[k]] + y[b[k]]));
 }
 
 } // namespace mhdem::fluid

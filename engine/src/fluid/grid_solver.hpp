@@ -7,10 +7,12 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <vector>
 
+#include "fluid/disk_rectangle_area.hpp"
 #include "material/seawater_eos.hpp"
 #include "mhdem/fluid_parameters.hpp"
 
@@ -64,9 +66,20 @@ public:
   int ny() const { return ny_; }
   // Bilinear in the cell-centred pressures (constant beyond the outer centres) [Pa].
   double pressure_at(double x, double y) const;
+  // pressure_at the midpoint of each pair k of points a[k], b[k] of (x, y), e.g. at the centre
+  // of each bond: one call for all of them.
+  void pressure_at_midpoints(std::span<const double> x, std::span<const double> y,
+                             std::span<const std::int32_t> a, std::span<const std::int32_t> b,
+                             std::span<double> out) const;
   // Interstitial fluid velocity interpolated from the faces [m/s].
   std::array<double, 2> fluid_velocity_at(double x, double y) const;
   int last_newton_iterations() const { return newton_iterations_; }
+
+  // Linear interpolation weights along one axis: nodes i0, i1 and the fraction t towards i1.
+  struct LinearWeights {
+    int i0, i1;
+    double t;
+  };
 
 private:
   friend struct ::mhdem::CheckpointAccess;
@@ -99,6 +112,10 @@ private:
   double face_pressure_difference(int f, const std::vector<double>& p) const;
   double face_spacing(const Face& face) const;
   double interpolate_cells(const std::vector<double>& field, double x, double y) const;
+  std::array<double, 2> fluid_velocity_between(const LinearWeights& edge_x,
+                                               const LinearWeights& edge_y,
+                                               const LinearWeights& centre_x,
+                                               const LinearWeights& centre_y) const;
   int cell_of(double x, double y) const;
   void solve_pressure(double dt);
   void assemble_and_factorize(double dt);
@@ -125,6 +142,9 @@ private:
   std::vector<double> beta_;              // interphase coefficient of the step
   std::vector<double> grad_px_, grad_py_; // cell-centred grad p of the last step
   std::vector<double> newton_pressure_, residual_, compressibility_; // Newton work
+  // compute_porosity's work: the circle's values at the edges of the cells under one disk.
+  std::vector<DiskColumnEdge> column_edges_;
+  std::vector<DiskRowEdge> row_edges_;
   // Faces: x-faces ((nx+1) ny, index iy (nx+1) + ix) then y-faces (nx (ny+1)).
   std::vector<Face> faces_;
   std::vector<double> velocity_; // U on each face, along its axis

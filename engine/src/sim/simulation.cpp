@@ -131,11 +131,8 @@ void Simulation::refresh_bond_water_pressure() {
     return;
   }
   bond_water_pressure_.resize(bonds.size());
-  for (std::size_t q = 0; q < bonds.size(); ++q) {
-    const std::int32_t i = bonds.i[q], j = bonds.j[q];
-    bond_water_pressure_[q] = fluid_->pressure_at(0.5 * (particles.x[i] + particles.x[j]),
-                                                  0.5 * (particles.y[i] + particles.y[j]));
-  }
+  fluid_->grid()->pressure_at_midpoints(particles.x, particles.y, bonds.i, bonds.j,
+                                        bond_water_pressure_);
 }
 
 void Simulation::rebuild_neighbours() {

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -96,6 +97,87 @@ TEST(DiskRectangleArea, TilingSumsToTheDisk) {
     // 1e-12 relative: each of the ~35 cells is exact to rounding (~1e-16 of r^2 per term).
     ASSERT_NEAR(sum, kPi * r * r, 1e-12 * kPi * r * r) << trial;
   }
+}
+
+// disk_rectangle_area as it was before the edges were shared (commit 36b99d5), kept here so that
+// the shared-edge evaluation is held to it bit for bit.
+double half_chord_primitive_per_cell(double x, double r) {
+  if (x >= r) return 0.25 * std::numbers::pi * r * r;
+  if (x <= -r) return -0.25 * std::numbers::pi * r * r;
+  const double s = x / r;
+  return 0.5 * r * r * (s * std::sqrt(std::max(0.0, 1.0 - s * s)) + std::asin(s));
+}
+[[gnu::noinline]] double clamped_height_integral_per_cell(double y, double a, double b, double r,
+                                                          double h_a, double h_b) {
+  const double sign = y < 0.0 ? -1.0 : 1.0;
+  if (std::abs(y) >= r) return sign * (h_b - h_a);
+  const double w = std::sqrt(r * r - y * y);
+  const double middle = std::max(0.0, std::min(b, w) - std::max(a, -w)) * y;
+  double outer = 0.0;
+  if (a < -w) outer += (b < -w ? h_b : half_chord_primitive_per_cell(-w, r)) - h_a;
+  if (b > w) outer += h_b - (a > w ? h_a : half_chord_primitive_per_cell(w, r));
+  return middle + sign * outer;
+}
+[[gnu::noinline]] double area_per_cell(double cx, double cy, double r, const Rectangle& rect) {
+  if (r <= 0.0) return 0.0;
+  const double a = std::max(rect.x_min - cx, -r);
+  const double b = std::min(rect.x_max - cx, r);
+  const double y_low = rect.y_min - cy, y_high = rect.y_max - cy;
+  if (b <= a || y_high <= y_low) return 0.0;
+  const double h_a = half_chord_primitive_per_cell(a, r), h_b = half_chord_primitive_per_cell(b, r);
+  const double area = clamped_height_integral_per_cell(y_high, a, b, r, h_a, h_b) -
+                      clamped_height_integral_per_cell(y_low, a, b, r, h_a, h_b);
+  return std::max(0.0, area);
+}
+
+TEST(DiskRectangleArea, AsinIsOddToTheBit) {
+  // set_disk_row_edge takes H(-w) as -H(w); that is the direct evaluation only if asin(-s) is
+  // -asin(s) exactly (glibc's is). Over [0, 1], near 0 and near 1.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int k = 0; k < 1000000; ++k) {
+    double s = unit(rng);
+    if (k % 3 == 1) s *= 1e-4;
+    if (k % 3 == 2) s = 1.0 - 1e-6 * s;
+    ASSERT_EQ(std::asin(-s), -std::asin(s)) << s;
+  }
+}
+
+TEST(DiskRectangleArea, SharedEdgesGiveThePerCellAreasBitForBit) {
+  // The cells of a grid under a disk, their areas from edges computed once (as compute_porosity
+  // does) against each cell's area on its own, the evaluation before the sharing: equal bits, so
+  // that the porosity and every gridded result stayed the same.
+  std::mt19937_64 rng(2024);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int compared = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const double dx = 0.013, dy = 0.0135;          // cells of about the paper's 30 x 60 grid
+    const double r = (0.1 + 2.0 * unit(rng)) * dx; // over 1 to ~5 cells per axis
+    const double cx = 0.2 + dx * 4 * unit(rng), cy = 0.3 + dy * 4 * unit(rng);
+    const int ix0 = static_cast<int>((cx - r) / dx), ix1 = static_cast<int>((cx + r) / dx);
+    const int iy0 = static_cast<int>((cy - r) / dy), iy1 = static_cast<int>((cy + r) / dy);
+    // The edge positions stored once, as compute_porosity's x_edge and y_edge give them (stored:
+    // else k dx - cx would be one fused multiply-add here and two roundings in the cell).
+    std::vector<double> x_edges, y_edges;
+    for (int k = ix0; k <= ix1 + 1; ++k) x_edges.push_back(k * dx);
+    for (int k = iy0; k <= iy1 + 1; ++k) y_edges.push_back(k * dy);
+    std::vector<DiskColumnEdge> columns(x_edges.size());
+    std::vector<DiskRowEdge> rows(y_edges.size());
+    for (std::size_t k = 0; k < columns.size(); ++k)
+      set_disk_column_edge(x_edges[k] - cx, r, columns[k]);
+    for (std::size_t k = 0; k < rows.size(); ++k) set_disk_row_edge(y_edges[k] - cy, r, rows[k]);
+    for (int iy = iy0; iy <= iy1; ++iy)
+      for (int ix = ix0; ix <= ix1; ++ix) {
+        const Rectangle cell{x_edges[ix - ix0], x_edges[ix - ix0 + 1], y_edges[iy - iy0],
+                             y_edges[iy - iy0 + 1]};
+        const double shared = disk_area_between(columns[ix - ix0], columns[ix - ix0 + 1],
+                                                rows[iy - iy0], rows[iy - iy0 + 1]);
+        ASSERT_EQ(shared, area_per_cell(cx, cy, r, cell)) << trial << " " << ix << " " << iy;
+        ASSERT_EQ(disk_rectangle_area(cx, cy, r, cell), area_per_cell(cx, cy, r, cell)) << trial;
+        ++compared;
+      }
+  }
+  EXPECT_GT(compared, 100000); // many cells, corners and edges among them
 }
 
 } // namespace
