@@ -56,24 +56,28 @@ def unique_runs(acc, reference=True):
     return runs
 
 
+def check_dry_run(root, build, profile, target, want):
+    """The job counts of `snakemake -n TARGET` are `want` ({rule: count})."""
+    counts = dry_run_counts(root, build, profile, target)
+    bad = {k: (v, counts.get(k)) for k, v in want.items() if counts.get(k) != v}
+    assert not bad, f"dry run {target} {profile}: expected/got {bad}"
+
+
 def dryrun(root, build, profile):
     acc = settings(root, profile)
-    counts = dry_run_counts(root, build, profile, "accuracy_cost")
     sizes = {n for k in ("particles",) for n in acc["knobs"][k]} | {acc["base"]["particles"]}
     profile_n = load(os.path.join(root, "configs", "profiles", f"{profile}.yaml"))["particles"]
-    want = {"accuracy_run": len(unique_runs(acc)), "accuracy_specimen": len(sizes - {profile_n}),
-            "accuracy_table": 1, "accuracy_cost": 1}
-    bad = {k: (v, counts.get(k)) for k, v in want.items() if counts.get(k) != v}
-    assert not bad, f"dry run accuracy_cost {profile}: expected/got {bad}"
-    print(f"dry run accuracy_cost {profile}: {want['accuracy_run']} runs, "
-          f"{want['accuracy_specimen']} extra specimens: ok")
-    counts = dry_run_counts(root, build, profile, "accuracy_knobs")
-    want = {"accuracy_run": len(unique_runs(acc, reference=False)),
-            "accuracy_specimen": len(sizes - {profile_n}), "accuracy_knobs_table": 1,
-            "accuracy_knobs": 1}
-    bad = {k: (v, counts.get(k)) for k, v in want.items() if counts.get(k) != v}
-    assert not bad, f"dry run accuracy_knobs {profile}: expected/got {bad}"
-    print(f"dry run accuracy_knobs {profile}: {want['accuracy_run']} runs (no reference): ok")
+    specimens = len(sizes - {profile_n})
+    runs = len(unique_runs(acc))
+    check_dry_run(root, build, profile, "accuracy_cost",
+                  {"accuracy_run": runs, "accuracy_specimen": specimens, "accuracy_table": 1,
+                   "accuracy_cost": 1})
+    print(f"dry run accuracy_cost {profile}: {runs} runs, {specimens} extra specimens: ok")
+    runs = len(unique_runs(acc, reference=False))
+    check_dry_run(root, build, profile, "accuracy_knobs",
+                  {"accuracy_run": runs, "accuracy_specimen": specimens,
+                   "accuracy_knobs_table": 1, "accuracy_knobs": 1})
+    print(f"dry run accuracy_knobs {profile}: {runs} runs (no reference): ok")
 
 
 def number(row, key):

@@ -186,7 +186,7 @@ def plot_reference(axes, floor, base):
         if front:
             ax.step([p[0] for p in front], [p[1] for p in front], where="post", color="k", lw=1.0,
                     ls="--", label="Pareto front", zorder=2)
-        ax.scatter([base["wall_s"]], [max(base[f"err_{key}"], ERROR_FLOOR_PLOT)], s=160,
+        ax.scatter([base["wall_s"]], [plotted(base, f"err_{key}")], s=160,
                    facecolors="none", edgecolors="k", lw=1.5, label="profile's setting", zorder=4)
         ax.axvline(ref["wall_s"], color="C7", lw=0.8, ls="-.", label="reference run's wall time")
         finish_panel(ax, key, title, floor, base, reference_scale(key, ref[key]),

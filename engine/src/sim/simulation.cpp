@@ -64,6 +64,7 @@ Simulation::Simulation(const Scene& scene, const InitialParticles& init)
     sorted.set_mass_properties(k, scene.particle.density, lz_);
   }
   particles = std::move(sorted);
+  density_ = scene.particle.density; // rho_s of the inertial number (stage_runner.cpp)
   // Only a scene with bonds gets the (empty) per-particle bond index the bonded gather reads.
   if (scene.effects.bonds) bonds.index(particles.size());
   gravity_on_ = scene.effects.gravity;

@@ -137,7 +137,7 @@ private:
   void account_energy(); // after the second half kick, with the full-step velocities
 
   double lz_ = 1.0;
-  double density_ = 0.0;
+  double density_ = 0.0; // particle density rho_s [kg/m^3]
   double dt_ = 0.0;
   double safety_ = 0.2;
   double skin_ = 0.0;

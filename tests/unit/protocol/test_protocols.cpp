@@ -9,6 +9,7 @@
 
 #include "core/particle_generator.hpp"
 #include "measure/contact_stress.hpp"
+#include "mhdem/errors.hpp"
 #include "protocol/ucm_generator.hpp"
 #include "sim/stage_runner.hpp"
 #include "support/memory_sink.hpp"
@@ -163,12 +164,44 @@ TEST_F(Consolidated, MonotonicShowsPeakSofteningDilationAndHoldsSigma3) {
   // of q over one recording interval (< 0.5 % here) above the sampled one.
   EXPECT_GE(sink.summary.at("q_f"), *peak);
   EXPECT_LE(sink.summary.at("q_f"), 1.005 * *peak);
+  // The inertial number of every row is I = (strain rate x time_scale) d_mean sqrt(rho_s / p'),
+  // with the scene's particle density (it was 0 while the simulation's density was never set,
+  // and so the stage's inertial_warning and inertial_error never fired). 1e-12: the same
+  // expression on the same values but for the order of the products.
+  const auto inertial = sink.series("inertial_number"), p_eff = sink.series("p_eff");
+  const double simulated_rate = 1.0 / 6000.0 * 1000.0, d = sim.mean_diameter();
+  ASSERT_EQ(specimen_->scene.particle.density, 2650.0);
+  for (std::size_t k = 0; k < q.size(); ++k)
+    if (ea[k] > 0.0 && p_eff[k] > 0.0) { // the stage's first row is its state before shearing
+      const double expected = simulated_rate * d * std::sqrt(2650.0 / p_eff[k]);
+      EXPECT_NEAR(inertial[k], expected, 1e-12 * expected) << "row " << k;
+    }
+  EXPECT_GT(inertial[1], 1e-5); // quasi-static but not 0: ~6e-5 at p' = 1 MPa
+  EXPECT_LT(inertial[1], 1e-4);
   // Lateral servo: sigma_3 within 1 % of 1 MPa once shearing has started (first 1 % strain of
   // the servo's own transient excluded: the check is on the controlled state).
   for (std::size_t k = 0; k < q.size(); ++k)
     if (ea[k] > 0.001) {
       EXPECT_NEAR(sxx[k], 1.0e6, 0.01e6) << "row " << k;
     }
+}
+
+// A loading stage too fast to be quasi-static stops at its start with the stage and the number
+// named: at time_scale 1e6 the inertial number is ~0.06 (1000 times the monotonic test's), past
+// the stage's default inertial_error of 0.01. A 100-disk specimen: the check needs only p' > 0.
+TEST(InertialNumber, TooFastALoadingStageIsRefused) {
+  Scene s = specimen_scene(100);
+  Stage m = monotonic_stage();
+  m.time_scale = 1.0e6;
+  s.stages = {ucm_stage(), consolidate_stage(1.0e6), m};
+  try {
+    run(s);
+    FAIL() << "expected a RunError";
+  } catch (const RunError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("stage 'monotonic': inertial number"), std::string::npos) << what;
+    EXPECT_NE(what.find("lower time_scale or strain_rate"), std::string::npos) << what;
+  }
 }
 
 TEST_F(Consolidated, CyclicReversesAtAmplitudeAndHoldsSigma3) {
