@@ -50,8 +50,8 @@ void set_disk_row_edge(double offset, double r, DiskRowEdge& e) {
   if (!e.crosses) return;
   e.w = std::sqrt(r * r - offset * offset);
   e.h_plus_w = half_chord_primitive(e.w, r);
-  // H is odd, and so is its evaluation to the bit (asin is: test DiskRectangleArea.AsinIsOdd):
-  // one asin, not two.
+  // H is odd, and so is its evaluation to the bit (asin is: test
+  // DiskRectangleArea.AsinIsOddToTheBit): one asin, not two.
   e.h_minus_w = -e.h_plus_w;
 }
 

@@ -18,7 +18,7 @@ double disk_rectangle_area(double cx, double cy, double r, const Rectangle& rect
 
 // The same area from the circle's values at the rectangle's four edges, so that the cells of a
 // grid that a disk covers share them (each edge's asin once per disk, not once per cell: a disk
-// across a corner of four cells needs 3 asin, not up to 9). Bitwise disk_rectangle_area.
+// across a corner of four cells needs 2 asin, not up to 9). Bitwise disk_rectangle_area.
 // A vertical edge at x = cx + offset: the offset clamped to the disk as a left and as a right
 // edge, and H at each.
 struct DiskColumnEdge {
