@@ -5,6 +5,9 @@
 #include <numbers>
 #include <stdexcept>
 
+#include <omp.h>
+
+#include "core/thread_team.hpp"
 #include "fluid/disk_rectangle_area.hpp"
 #include "fluid/drag_law.hpp"
 
@@ -197,9 +200,29 @@ double GridSolver::face_spacing(const Face& face) const {
 // ---------------------------------------------------------------------------------------------
 // Particles -> cells
 
+// The rows [row_begin, row_end) of the thread `thread` of a team of `threads` (a band each).
+GridSolver::RowBand GridSolver::row_band(int thread, int threads) const {
+  return {ny_ * thread / threads, ny_ * (thread + 1) / threads};
+}
+
+// Each thread adds the solid areas of the cells of its band of rows, taking the disks in their
+// order: every cell's sum is the same sequence of additions as on one thread, so the porosity is
+// the same to the bit for any thread count.
 void GridSolver::compute_porosity(const ParticleView& particles) {
-  std::vector<double>& solid = porosity_; // accumulate the solid area, then convert in place
-  std::fill(solid.begin(), solid.end(), 0.0);
+  std::fill(porosity_.begin(), porosity_.end(), 0.0); // the solid area first, then converted
+  const int team = thread_team(particles.x.size());
+  if (edge_scratch_.size() < static_cast<std::size_t>(team)) edge_scratch_.resize(team);
+#pragma omp parallel num_threads(team)
+  add_solid_areas(particles, row_band(omp_get_thread_num(), omp_get_num_threads()),
+                  edge_scratch_[omp_get_thread_num()]);
+  const double cell_area = dx_ * dy_;
+  for (double& n : porosity_) n = std::clamp(1.0 - n / cell_area, kMinimumPorosity, 1.0);
+}
+
+void GridSolver::add_solid_areas(const ParticleView& particles, RowBand band,
+                                 EdgeScratch& scratch) {
+  std::vector<double>& solid = porosity_;
+  const auto in_band = [band](int iy) { return iy >= band.begin && iy < band.end; };
   // Shared edges are computed by one expression, so neighbouring cells tile the box exactly.
   const auto x_edge = [&](int ix) { return ix == nx_ ? box_.x_max : box_.x_min + ix * dx_; };
   const auto y_edge = [&](int iy) { return iy == ny_ ? box_.y_max : box_.y_min + iy * dy_; };
@@ -207,10 +230,11 @@ void GridSolver::compute_porosity(const ParticleView& particles) {
     const double x = particles.x[i], y = particles.y[i], r = particles.r[i];
     if (!(r > 0.0)) continue;
     // Only the cells under the disk's bounding square: O(particles), not O(particles x cells).
-    const int ix0 = clamp_to_cell((x - r - box_.x_min) / dx_, nx_);
-    const int ix1 = clamp_to_cell((x + r - box_.x_min) / dx_, nx_);
     const int iy0 = clamp_to_cell((y - r - box_.y_min) / dy_, ny_);
     const int iy1 = clamp_to_cell((y + r - box_.y_min) / dy_, ny_);
+    if (iy1 < band.begin || iy0 >= band.end) continue; // no cell of this band
+    const int ix0 = clamp_to_cell((x - r - box_.x_min) / dx_, nx_);
+    const int ix1 = clamp_to_cell((x + r - box_.x_min) / dx_, nx_);
     const double disk_area = std::numbers::pi * r * r;
     const bool inside_range = x - r >= x_edge(ix0) && x + r <= x_edge(ix1 + 1) &&
                               y - r >= y_edge(iy0) && y + r <= y_edge(iy1 + 1);
@@ -219,30 +243,33 @@ void GridSolver::compute_porosity(const ParticleView& particles) {
       continue;
     }
     // A disk wholly inside its cells gives the centre cell the remainder (one area call saved;
-    // its rounding is ~1e-16 of the disk area).
+    // its rounding is ~1e-16 of the disk area). The centre's band sums every other cell's area,
+    // in the one-thread order; another band only its own cells'.
     const int centre = inside_range ? cell_of(x, y) : -1;
-    double elsewhere = 0.0;
-    // The circle's values at each edge of the block once, shared by the cells on either side.
+    const bool owns_centre = centre >= 0 && in_band(centre / nx_);
     const int columns = ix1 - ix0 + 1, rows = iy1 - iy0 + 1;
-    if (column_edges_.size() < static_cast<std::size_t>(columns) + 1)
-      column_edges_.resize(columns + 1); // grows a few times in a run, then never
-    if (row_edges_.size() < static_cast<std::size_t>(rows) + 1) row_edges_.resize(rows + 1);
+    const int ky_begin = owns_centre ? 0 : std::max(0, band.begin - iy0);
+    const int ky_end = owns_centre ? rows : std::min(rows, band.end - iy0);
+    // The circle's values at each edge of the block once, shared by the cells on either side.
+    if (scratch.columns.size() < static_cast<std::size_t>(columns) + 1)
+      scratch.columns.resize(columns + 1); // grows a few times in a run, then never
+    if (scratch.rows.size() < static_cast<std::size_t>(rows) + 1) scratch.rows.resize(rows + 1);
     for (int k = 0; k <= columns; ++k)
-      set_disk_column_edge(x_edge(ix0 + k) - x, r, column_edges_[k]);
-    for (int k = 0; k <= rows; ++k) set_disk_row_edge(y_edge(iy0 + k) - y, r, row_edges_[k]);
-    for (int ky = 0; ky < rows; ++ky)
+      set_disk_column_edge(x_edge(ix0 + k) - x, r, scratch.columns[k]);
+    for (int k = ky_begin; k <= ky_end; ++k)
+      set_disk_row_edge(y_edge(iy0 + k) - y, r, scratch.rows[k]);
+    double elsewhere = 0.0;
+    for (int ky = ky_begin; ky < ky_end; ++ky)
       for (int kx = 0; kx < columns; ++kx) {
         const int c = cell_index(ix0 + kx, iy0 + ky);
         if (c == centre) continue;
-        const double a = disk_area_between(column_edges_[kx], column_edges_[kx + 1], row_edges_[ky],
-                                           row_edges_[ky + 1]);
-        solid[c] += a;
+        const double a = disk_area_between(scratch.columns[kx], scratch.columns[kx + 1],
+                                           scratch.rows[ky], scratch.rows[ky + 1]);
+        if (in_band(iy0 + ky)) solid[c] += a;
         elsewhere += a;
       }
-    if (centre >= 0) solid[centre] += std::max(0.0, disk_area - elsewhere);
+    if (owns_centre) solid[centre] += std::max(0.0, disk_area - elsewhere);
   }
-  const double cell_area = dx_ * dy_;
-  for (double& n : porosity_) n = std::clamp(1.0 - n / cell_area, kMinimumPorosity, 1.0);
 }
 
 void GridSolver::compute_cell_particle_means(const ParticleView& particles) {
@@ -515,7 +542,9 @@ void GridSolver::particle_forces(const ParticleView& particles, std::span<double
   const std::size_t count = particles.x.size();
   if (fx.size() < count || fy.size() < count)
     throw std::invalid_argument("GridSolver::particle_forces: force spans too short");
-  for (std::size_t i = 0; i < count; ++i) {
+  const std::int64_t n = static_cast<std::int64_t>(count);
+#pragma omp parallel for schedule(static) num_threads(thread_team(count))
+  for (std::int64_t i = 0; i < n; ++i) { // each disk on its own: the same for any thread count
     const double x = particles.x[i], y = particles.y[i], r = particles.r[i];
     const double sx = (x - box_.x_min) / dx_, sy = (y - box_.y_min) / dy_;
     const int c = cell_index(clamp_to_cell(sx, nx_), clamp_to_cell(sy, ny_));
@@ -571,7 +600,9 @@ void GridSolver::pressure_at_midpoints(std::span<const double> x, std::span<cons
                                        std::span<double> out) const {
   if (b.size() != a.size() || out.size() != a.size())
     throw std::invalid_argument("GridSolver::pressure_at_midpoints: spans differ in length");
-  for (std::size_t k = 0; k < a.size(); ++k)
+  const std::int64_t n = static_cast<std::int64_t>(a.size());
+#pragma omp parallel for schedule(static) num_threads(thread_team(x.size()))
+  for (std::int64_t k = 0; k < n; ++k) // each point on its own: the same for any thread count
     out[k] = interpolate_cells(pressure_, 0.5 * (x[a[k]] + x[b[k]]), 0.5 * (y[a[k]] + y[b[k]]));
 }
 

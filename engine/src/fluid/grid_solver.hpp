@@ -104,7 +104,18 @@ private:
   void set_geometry(const GridBox& box);
   void build_faces();
   void build_matrix_pattern();
+  // compute_porosity's work: the circle's values at the edges of the cells under one disk.
+  struct EdgeScratch {
+    std::vector<DiskColumnEdge> columns;
+    std::vector<DiskRowEdge> rows;
+  };
+  // A thread's share of the grid's rows: [begin, end).
+  struct RowBand {
+    int begin, end;
+  };
+  RowBand row_band(int thread, int threads) const;
   void compute_porosity(const ParticleView& particles);
+  void add_solid_areas(const ParticleView& particles, RowBand band, EdgeScratch& scratch);
   void compute_cell_particle_means(const ParticleView& particles);
   void compute_cell_drag_coefficients();
   void compute_face_coefficients(double dt, bool pressure_driven);
@@ -142,9 +153,7 @@ private:
   std::vector<double> beta_;              // interphase coefficient of the step
   std::vector<double> grad_px_, grad_py_; // cell-centred grad p of the last step
   std::vector<double> newton_pressure_, residual_, compressibility_; // Newton work
-  // compute_porosity's work: the circle's values at the edges of the cells under one disk.
-  std::vector<DiskColumnEdge> column_edges_;
-  std::vector<DiskRowEdge> row_edges_;
+  std::vector<EdgeScratch> edge_scratch_; // compute_porosity's, one per thread
   // Faces: x-faces ((nx+1) ny, index iy (nx+1) + ix) then y-faces (nx (ny+1)).
   std::vector<Face> faces_;
   std::vector<double> velocity_; // U on each face, along its axis

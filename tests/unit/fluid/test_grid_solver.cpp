@@ -6,9 +6,15 @@
 #include <numbers>
 #include <vector>
 
+#include <cstdint>
+
+#include <omp.h>
+
 #include "cases/terzaghi_case.hpp"
+#include "core/thread_team.hpp"
 #include "fluid/drag_law.hpp"
 #include "fluid/grid_solver.hpp"
+#include "support/thread_settings.hpp"
 
 namespace mhdem::fluid {
 namespace {
@@ -350,6 +356,65 @@ TEST(GridSolver, CopiesEvolveIdentically) {
   EXPECT_EQ(copy.cell_pressure(), original.cell_pressure()); // bitwise
   EXPECT_EQ(moved.cell_pressure(), original.cell_pressure());
   EXPECT_LT(original.max_pressure(), kP0 + 2e5); // and it is draining
+}
+
+// The porosity's bands of rows, the particle forces and the bond-centre pressures are shared
+// among threads so that every sum keeps its one-thread order: the same bits on 1, 2 and 3
+// threads (3 on this 2-core machine: an uneven split of the 7 rows), with disks over up to 3 x 3
+// cells, across band edges and partly outside the grid.
+TEST(GridSolver, ResultsDoNotDependOnTheThreadCount) {
+  const test::SavedThreadSettings saved;
+  set_min_disks_per_thread(1); // a team of the threads asked for, for these few disks
+  constexpr int kDisks = 40;
+  const material::SeawaterEos eos;
+  GridFluidParameters params;
+  params.nx = 5;
+  params.ny = 7;
+  const GridBox box = still_box(5 * kCell, 7 * kCell);
+  // 50 disks, the porosity 0.2-0.9 (well above its floor): most over 1-2 cells per axis, every
+  // tenth a large one over 3.
+  Disks disks;
+  for (int k = 0; k < kDisks; ++k) {
+    const double u = std::fmod(0.618034 * k, 1.0), v = std::fmod(0.414214 * k, 1.0);
+    const double radius = (k % 10 == 0 ? 0.8 : 0.1 + 0.4 * std::fmod(0.732051 * k, 1.0)) * kCell;
+    disks.add((-0.2 + 5.4 * u) * kCell, (-0.2 + 7.4 * v) * kCell, radius, 1e-3 * (k % 5),
+              -1e-3 * (k % 3));
+  }
+  std::vector<std::int32_t> a, b;
+  for (std::int32_t k = 0; k + 1 < kDisks; k += 2) a.push_back(k), b.push_back(k + 1);
+  struct Outcome {
+    std::vector<double> porosity, pressure, fx, fy, midpoint_pressure;
+  };
+  const auto run = [&](int threads) {
+    omp_set_num_threads(threads);
+    GridSolver solver(params, eos, 1.0, box, disks.view(), kP0);
+    Disks moved = disks;
+    for (int step = 0; step < 3; ++step) {
+      for (std::size_t i = 0; i < moved.x.size(); ++i) moved.x[i] += 1e-4 * kCell * (i % 7);
+      solver.advance(1e-5, box, moved.view());
+    }
+    Outcome o{solver.cell_porosity(), solver.cell_pressure(), std::vector<double>(kDisks),
+              std::vector<double>(kDisks), std::vector<double>(a.size())};
+    solver.particle_forces(moved.view(), o.fx, o.fy);
+    solver.pressure_at_midpoints(moved.x, moved.y, a, b, o.midpoint_pressure);
+    return o;
+  };
+  const Outcome one = run(1);
+  // Not trivially equal: nearly every cell's porosity between its floor (0.01) and 1, and
+  // pressures that differ.
+  const auto partly_solid = std::count_if(one.porosity.begin(), one.porosity.end(),
+                                          [](double n) { return n > 0.05 && n < 0.999; });
+  EXPECT_GE(partly_solid, 30); // of 35
+  EXPECT_GT(*std::max_element(one.pressure.begin(), one.pressure.end()),
+            *std::min_element(one.pressure.begin(), one.pressure.end()));
+  for (int threads : {2, 3}) {
+    const Outcome many = run(threads);
+    EXPECT_EQ(many.porosity, one.porosity) << threads; // bitwise
+    EXPECT_EQ(many.pressure, one.pressure) << threads;
+    EXPECT_EQ(many.fx, one.fx) << threads;
+    EXPECT_EQ(many.fy, one.fy) << threads;
+    EXPECT_EQ(many.midpoint_pressure, one.midpoint_pressure) << threads;
+  }
 }
 
 } // namespace
