@@ -65,7 +65,7 @@ def check_dry_run(root, build, profile, target, want):
 
 def dryrun(root, build, profile):
     acc = settings(root, profile)
-    sizes = {n for k in ("particles",) for n in acc["knobs"][k]} | {acc["base"]["particles"]}
+    sizes = set(acc["knobs"]["particles"]) | {acc["base"]["particles"]}
     profile_n = load(os.path.join(root, "configs", "profiles", f"{profile}.yaml"))["particles"]
     specimens = len(sizes - {profile_n})
     runs = len(unique_runs(acc))

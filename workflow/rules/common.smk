@@ -168,12 +168,22 @@ for _a, _b in itertools.combinations({repr(sorted(v.items())): v for _, _, v in 
     if acc_run_id(_a) == acc_run_id(_b):  # lab() keeps 6 digits: two settings must not merge
         raise ValueError(f"accuracy: settings {_a} and {_b} give the same run id {acc_run_id(_a)}; "
                          "expected knob values that differ in their first 6 significant digits")
-ACC_RUNS = sorted({acc_run_id(v) for _, _, v in ACC_ROWS})
-ACC_TABLE = ";".join(f"{k}|{x}|{acc_run_id(v)}" for k, x, v in ACC_ROWS)
+
+
+def acc_runs(rows):
+    """The distinct run ids of sweep rows (knob, value, settings)."""
+    return sorted({acc_run_id(v) for _, _, v in rows})
+
+
+def acc_table(rows):
+    """The rows as the table script reads them: knob|value|run;..."""
+    return ";".join(f"{k}|{x}|{acc_run_id(v)}" for k, x, v in rows)
+
+
+ACC_RUNS, ACC_TABLE = acc_runs(ACC_ROWS), acc_table(ACC_ROWS)
 # accuracy_knobs: every row but the reference (whose run is needed only if another row has it)
 ACC_KNOB_ROWS = [r for r in ACC_ROWS if r[0] != "reference"]
-ACC_KNOB_RUNS = sorted({acc_run_id(v) for _, _, v in ACC_KNOB_ROWS})
-ACC_KNOB_TABLE = ";".join(f"{k}|{x}|{acc_run_id(v)}" for k, x, v in ACC_KNOB_ROWS)
+ACC_KNOB_RUNS, ACC_KNOB_TABLE = acc_runs(ACC_KNOB_ROWS), acc_table(ACC_KNOB_ROWS)
 
 
 def acc_specimen(n):

@@ -200,7 +200,7 @@ double GridSolver::face_spacing(const Face& face) const {
 // ---------------------------------------------------------------------------------------------
 // Particles -> cells
 
-// The rows [row_begin, row_end) of the thread `thread` of a team of `threads` (a band each).
+// Thread `thread`'s band of rows in a team of `threads`: ny / threads rows each, give or take one.
 GridSolver::RowBand GridSolver::row_band(int thread, int threads) const {
   return {ny_ * thread / threads, ny_ * (thread + 1) / threads};
 }
