@@ -37,7 +37,9 @@ accuracy:
   # to measure E_d or lambda_d on; docs/accuracy.md, docs/reproduction.md). 0.4 keeps it elastic;
   # set 0.8333333333333334 to run the sweep as specified once the calibration does.
   q_cyc_fraction: 0.4
-  floor_perturbation: 1.0e-3           # the chaos floor: the base with its time step 0.1 % longer
+  # the chaos floor: the base with its time step longer by each of these; its scatter is the
+  # range of the base and these runs (docs/accuracy.md, "Chaos floor")
+  floor_perturbations: [1.0e-3, 2.0e-3, 3.0e-3, 4.0e-3]
   base: {time_scale: 1000, safety: 0.4, particles: 6000, fluid: lumped, coupling: 1}
   knobs:
     time_scale: [100, 316.228, 1000, 3162.28, 10000]

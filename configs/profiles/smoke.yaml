@@ -24,7 +24,9 @@ accuracy:
   cycles: 2
   q_cyc_fraction: 0.4          # of q_f,MHBS (docs/accuracy.md: at 5/6 the 300-disk sample fails in cycle 1,
                                # at 0.5 it sits on a bond-breakage tipping point)
-  floor_perturbation: 1.0e-3   # the chaos floor: the base with its time step 0.1 % longer
+  # the chaos floor: the base with its time step longer by each of these; its scatter is the
+  # range of the base and these runs (docs/accuracy.md, "Chaos floor")
+  floor_perturbations: [1.0e-3, 2.0e-3, 3.0e-3, 4.0e-3, 5.0e-3, 6.0e-3, 7.0e-3, 8.0e-3]
   base: {time_scale: 1000, safety: 0.4, particles: 300, fluid: lumped, coupling: 1}
   knobs:
     time_scale: [300, 1000, 3000]

@@ -75,10 +75,14 @@ add_test(NAME workflow_smoke_outputs
 set_tests_properties(workflow_smoke_outputs PROPERTIES LABELS workflow_smoke TIMEOUT 300
   FIXTURES_REQUIRED workflow_smoke)
 
-# The accuracy_cost sweep (issue 9): the paper profile's dry run lists every run (quick), and the
-# smoke variant (two values per knob, ~8 runs of 300-600 disks) runs after the smoke profile,
-# whose specimen and base-case monotonic test it shares; its CSV and figure are then checked,
-# with the monotone error trends.
+# The accuracy_cost sweep (issue 9): the trend check on synthetic tables and the paper profile's
+# dry run listing every run (quick), and the smoke variant (two or three values per knob and 8
+# chaos-floor runs: 18 runs of 300-600 disks) runs after the smoke profile, whose specimen and
+# base-case monotonic test it shares; its CSV and figure are then checked, with the monotone
+# error trends.
+add_test(NAME workflow_accuracy_trend_check
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_check_accuracy.py)
+set_tests_properties(workflow_accuracy_trend_check PROPERTIES LABELS workflow TIMEOUT 60)
 add_test(NAME workflow_accuracy_paper_dry_run
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_accuracy.py dryrun ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR} paper)
 set_tests_properties(workflow_accuracy_paper_dry_run PROPERTIES LABELS workflow TIMEOUT 300)

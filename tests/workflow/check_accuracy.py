@@ -10,7 +10,7 @@ usage: check_accuracy.py dryrun ROOT BUILD PROFILE   the dry runs list every run
 The trend check: along each knob's list (from its most accurate value to its least), the
 deviation of every output from the knob's own most accurate point (dev_*, in units of the
 reference value) does not shrink as the knob moves away from its accurate end, to within the chaos
-floor (see FLOOR_FACTOR). The deviation from the reference itself (err_*, what the figure shows)
+floor (see FLOOR_FACTOR and chaos_floor). The deviation from the reference itself (err_*, what the figure shows)
 is not monotone by construction: it also holds the other knobs' offsets from their accurate
 ends, which can cancel a knob's own effect. With two values a knob's list has one deviation
 (the second value's, >= 0 = the first's): nothing to check; the smoke profile gives the cheap
@@ -32,11 +32,17 @@ OUTPUTS = ["E_d", "lambda_d", "peak_du", "bonds_broken"]
 COST = ["wall_s", "cpu_s", "steps"]
 COLUMNS = (["knob", "value", "run"] + COST + OUTPUTS + ["dashpot_share"]
            + [f"err_{o}" for o in OUTPUTS] + [f"dev_{o}" for o in OUTPUTS])
-# Two runs that differ by a 0.1 % longer time step (a change no knob setting is meant to resolve)
-# end in different granular micro-states: DEM is chaotic, so a macroscopic number has a scatter
-# below which a difference in error says nothing. That scatter, measured by the sweep itself as
-# the "floor" run against the base, times this factor, is the tolerance of the trend check (2: the
-# floor is one sample of the scatter; two samples' difference can reach twice one).
+# Runs that differ by a time step a few 0.1 % longer (a change no knob setting is meant to
+# resolve) end in different granular micro-states: DEM is chaotic, so a macroscopic number has a
+# scatter below which a difference in deviation says nothing. The sweep measures it as the range
+# (largest minus smallest value) of the base and its "floor" runs (chaos_floor); this factor times
+# that range is the tolerance of the trend check. Why 2: a noise-only step fails when one
+# deviation (itself a difference of two micro-states) exceeds the other by more than the
+# tolerance; with the range of 9 micro-states (the smoke profile's 8 perturbations) that happens
+# on 3e-4 of such steps for a Gaussian scatter and 0.5 % for a heavy-tailed one (Student t, 3
+# degrees of freedom), 1.3 % and 2.5 % with 4 (the paper profile); a single floor sample against
+# the base, as before 2026-12-25, failed 11-12 % of them, and did fail CI on a change of the
+# engine's last bits.
 FLOOR_FACTOR = 2.0
 
 
@@ -52,7 +58,8 @@ def unique_runs(acc, reference=True):
         runs.add(tuple(sorted({k: v[0] for k, v in acc["knobs"].items()}.items())))
     for k, values in acc["knobs"].items():
         runs |= {tuple(sorted(dict(base, **{k: v}).items())) for v in values}
-    runs.add(tuple(sorted(dict(base, safety=base["safety"] * (1 + acc["floor_perturbation"])).items())))
+    runs |= {tuple(sorted(dict(base, safety=base["safety"] * (1 + p)).items()))
+             for p in acc["floor_perturbations"]}
     return runs
 
 
@@ -105,10 +112,11 @@ def check_dashpot_share(acc, by):
         assert ok, f"dashpot_share along time_scale {lo:g} -> {hi:g}: x{growth:.3g}, expected x{r / 2:.3g}-x{r * r:.3g}"
 
 
-def read_table(root, profile, name, columns, fixed_rows, error):
-    """figures/<profile>/<name>.png drawn and <name>.csv with a row per knob value plus
-    fixed_rows, every column, finite costs, and an output undefined only where the run completed
-    no cycle (its `error` column, err or dev, is then inf). Returns the settings and the rows."""
+def read_table(root, profile, name, columns, reference, error):
+    """figures/<profile>/<name>.png drawn and <name>.csv with a row per knob value, the base, the
+    floor runs and (if reference) the reference, every column, finite costs, and an output
+    undefined only where the run completed no cycle (its `error` column, err or dev, is then
+    inf). Returns the settings and the rows."""
     acc = settings(root, profile)
     fig = os.path.join(root, "figures", profile)
     png = os.path.join(fig, f"{name}.png")
@@ -116,7 +124,8 @@ def read_table(root, profile, name, columns, fixed_rows, error):
     share = not_blank(png)
     assert w >= 600 and h >= 300 and share >= 0.01, f"{png}: {w} x {h} px, {share:.3%} drawn"
     rows = list(csv.DictReader(open(os.path.join(fig, f"{name}.csv"))))
-    want_rows = fixed_rows + sum(len(v) for v in acc["knobs"].values())
+    want_rows = (1 + len(acc["floor_perturbations"]) + int(reference)
+                 + sum(len(v) for v in acc["knobs"].values()))
     assert len(rows) == want_rows, f"{name}.csv: {len(rows)} rows, expected {want_rows}"
     missing = [c for c in columns if c not in rows[0]]
     assert not missing, f"{name}.csv: missing columns {missing}"
@@ -129,8 +138,7 @@ def read_table(root, profile, name, columns, fixed_rows, error):
 
 
 def outputs(root, profile):
-    # rows: every knob value, the base, the floor and the reference
-    acc, rows = read_table(root, profile, "accuracy_cost", COLUMNS, 3, "err")
+    acc, rows = read_table(root, profile, "accuracy_cost", COLUMNS, True, "err")
     by = {(r["knob"], r["value"]): r for r in rows}
     ref = next(r for r in rows if r["knob"] == "reference")
     checked = check_trends(acc, rows, lambda o, k: ref)
@@ -144,8 +152,7 @@ def knobs(root, profile):
     """accuracy_knobs: the rows of accuracy_cost but the reference's, no err_*, each dev_* in
     units of its knob's accurate-end value; the same trend and dashpot checks."""
     columns = [c for c in COLUMNS if not c.startswith("err_")]
-    # rows: every knob value, the base and the floor
-    acc, rows = read_table(root, profile, "accuracy_knobs", columns, 2, "dev")
+    acc, rows = read_table(root, profile, "accuracy_knobs", columns, False, "dev")
     extra = [c for c in rows[0] if c.startswith("err_")]
     assert not extra, f"accuracy_knobs.csv: columns of the reference without one: {extra}"
     assert not any(r["knob"] == "reference" for r in rows), "accuracy_knobs.csv: a reference row"
@@ -156,19 +163,29 @@ def knobs(root, profile):
     print(f"accuracy_knobs {profile}: {len(rows)} rows, {checked} trend checks monotone: ok")
 
 
+def chaos_floor(acc, rows, output):
+    """The scatter of an output over micro-states: the range of its values in the base run and
+    the floor runs (one per accuracy.floor_perturbations value, each checked present)."""
+    floors = [r for r in rows if r["knob"] == "floor"]
+    values = sorted(float(r["value"]) for r in floors)
+    want = sorted(float(p) for p in acc["floor_perturbations"])
+    assert values == want, f"floor rows for perturbations {values}, expected {want}"
+    xs = [number(r, output) for r in floors + [next(r for r in rows if r["knob"] == "base")]]
+    return max(xs) - min(xs)
+
+
 def check_trends(acc, rows, scale_row):
     """Along each knob, dev_* does not shrink away from the accurate end, to within the chaos
     floor in the same units (scale_row(output, knob): the row whose value the dev_* are in units
     of). Returns how many steps were checked."""
     by = {(r["knob"], r["value"]): r for r in rows}
-    base = next(r for r in rows if r["knob"] == "base")
-    floor = next(r for r in rows if r["knob"] == "floor")
     problems, checked = [], 0
     for o in OUTPUTS:
+        floor = chaos_floor(acc, rows, o)
         for k in KNOBS:
             x = number(scale_row(o, k), o)
             scale = max(abs(x), 1.0) if o == "bonds_broken" else abs(x)
-            tol = FLOOR_FACTOR * abs(number(floor, o) - number(base, o)) / scale
+            tol = FLOOR_FACTOR * floor / scale
             values = acc["knobs"][k]
             devs = [number(by[(k, str(v))], f"dev_{o}") for v in values]
             assert devs[0] == 0.0, f"{k}: the accurate end deviates from itself: {devs[0]}"

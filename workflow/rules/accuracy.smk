@@ -1,8 +1,9 @@
 # What accuracy costs in time (issue 9, docs/accuracy.md): the base case (physics.md §7.4, T =
 # 283 K, S_MH = 25 %, sigma'_c = 1 MPa, undrained cyclic at the profile's accuracy.q_cyc_fraction
 # of q_f,MHBS) swept one numerical knob at a time around the profile's settings, plus the
-# reference (every knob at its most accurate value) and the chaos floor (the base with the time
-# step changed by accuracy.floor_perturbation: what no knob can resolve). Runs with identical
+# reference (every knob at its most accurate value) and the chaos floor (the base with its time
+# step changed by each of accuracy.floor_perturbations: what no knob can resolve, its scatter
+# measured from several micro-states, docs/accuracy.md). Runs with identical
 # settings are one run. Targets: accuracy_cost (not part of `all`: on the paper profile it is
 # long) and accuracy_knobs (the same without the reference run: each knob against its own end).
 wildcard_constraints:

@@ -146,14 +146,15 @@ def acc_run_id(v):
 
 
 def acc_variants():
-    """[(knob, value, settings)]: the base under each knob value, the reference, the floor."""
+    """[(knob, value, settings)]: the base under each knob value, the reference, and the floor
+    runs (the base with its time step longer by each of accuracy.floor_perturbations)."""
     base = dict(ACC["base"])
     rows = [("base", "", base),
             ("reference", "", {k: ACC["knobs"][k][0] for k in KNOBS})]
     for k in KNOBS:
         rows += [(k, str(x), dict(base, **{k: x})) for x in ACC["knobs"][k]]
-    floor = dict(base, safety=float(base["safety"]) * (1.0 + float(ACC["floor_perturbation"])))
-    rows.append(("floor", "", floor))
+    rows += [("floor", str(p), dict(base, safety=float(base["safety"]) * (1.0 + float(p))))
+             for p in ACC["floor_perturbations"]]
     return rows
 
 

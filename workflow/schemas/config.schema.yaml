@@ -78,12 +78,17 @@ properties:
       accuracy:
         description: the accuracy_cost sweep; each knob list from most to least accurate
         type: object
-        required: [cycles, q_cyc_fraction, floor_perturbation, base, knobs]
+        required: [cycles, q_cyc_fraction, floor_perturbations, base, knobs]
         additionalProperties: false
         properties:
           cycles: {type: integer, minimum: 1}
           q_cyc_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
-          floor_perturbation: {type: number, minimum: 1.0e-4, maximum: 0.01}
+          floor_perturbations:
+            description: the time-step perturbations of the chaos-floor runs (distinct values)
+            type: array
+            minItems: 3
+            uniqueItems: true
+            items: {type: number, minimum: 1.0e-4, maximum: 0.01}
           base: {$ref: "#/definitions/knob_values"}
           knobs:
             type: object

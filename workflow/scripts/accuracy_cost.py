@@ -7,6 +7,9 @@ of lambda_d that scales with the loading rate).
 Without the reference (params.reference false: accuracy_knobs.{csv,png}) there are no err_*, the
 dev_* are in units of the knob's own accurate-end value, and the figure draws each knob's dev_*
 against wall time.
+The floor rows (the base with its time step a little longer, one per accuracy.floor_perturbations
+value) deviate from the base (dev_*: samples of the chaos scatter); the figure's dotted line is
+the range of the base and floor runs.
 A run that completes no cycle (the sample failed) has no E_d or lambda_d: its error is inf."""
 import csv
 import math
@@ -85,6 +88,7 @@ ref = next(r for r in rows if r["knob"] == "reference") if WITH_REFERENCE else N
 first_of_knob = {}
 for row in rows:
     first_of_knob.setdefault(row["knob"], row)  # each knob's list starts at its accurate end
+first_of_knob["floor"] = first_of_knob["base"]  # a floor run's deviation: one sample of the scatter
 for row in rows:
     top = first_of_knob[row["knob"]]
     for key, _ in OUTPUTS:
@@ -140,9 +144,15 @@ def label_points(ax, sel, xs, ys):
         ax.annotate(text, (x, y), textcoords="offset points", xytext=(4, 3), fontsize=7)
 
 
-def finish_panel(ax, key, title, floor, base, scale, ylabel, floor_label):
-    """The chaos floor (|floor - base| / scale), log axes, labels."""
-    fb = abs(floor[key] - base[key]) / scale if scale > 0 else float("nan")
+def chaos_floor(key):
+    """An output's scatter over micro-states: the range of its values in the base and floor runs."""
+    xs = [r[key] for r in rows if r["knob"] in ("base", "floor")]
+    return max(xs) - min(xs)
+
+
+def finish_panel(ax, key, title, scale, ylabel, floor_label):
+    """The chaos floor (chaos_floor / scale), log axes, labels."""
+    fb = chaos_floor(key) / scale if scale > 0 else float("nan")
     if mhlib.finite(fb):
         ax.axhline(max(fb, ERROR_FLOOR_PLOT), color="0.5", lw=0.8, ls=":", label=floor_label)
     ax.set_xscale("log")
@@ -153,7 +163,7 @@ def finish_panel(ax, key, title, floor, base, scale, ylabel, floor_label):
     ax.grid(alpha=0.3, which="both")
 
 
-def plot_knobs(axes, floor, base):
+def plot_knobs(axes, base):
     """Without a reference: each knob's deviation from its own accurate end against wall time,
     its points joined from the accurate end outwards."""
     for ax, (key, title) in zip(axes.flat, OUTPUTS):
@@ -165,13 +175,13 @@ def plot_knobs(axes, floor, base):
             label_points(ax, sel, xs, ys)
         # One floor for all knobs, in units of the base's value (each knob's deviations are in
         # units of its own accurate end: the same value for safety, fluid and coupling).
-        finish_panel(ax, key, title, floor, base, reference_scale(key, base[key]),
+        finish_panel(ax, key, title, reference_scale(key, base[key]),
                      "relative deviation from the knob's accurate end",
-                     "chaos floor (|base with dt +0.1 % - base| / |base|)")
+                     f"chaos floor (range over {FLOOR_RUNS} micro-states / |base|)")
     axes.flat[0].legend(fontsize=7, loc="best")
 
 
-def plot_reference(axes, floor, base):
+def plot_reference(axes, base):
     """Each point's error against the reference, against wall time; the Pareto front."""
     for ax, (key, title) in zip(axes.flat, OUTPUTS):
         pts = []
@@ -189,19 +199,19 @@ def plot_reference(axes, floor, base):
         ax.scatter([base["wall_s"]], [plotted(base, f"err_{key}")], s=160,
                    facecolors="none", edgecolors="k", lw=1.5, label="profile's setting", zorder=4)
         ax.axvline(ref["wall_s"], color="C7", lw=0.8, ls="-.", label="reference run's wall time")
-        finish_panel(ax, key, title, floor, base, reference_scale(key, ref[key]),
-                     "relative error vs reference", "chaos floor (base vs base with dt +0.1 %)")
+        finish_panel(ax, key, title, reference_scale(key, ref[key]), "relative error vs reference",
+                     f"chaos floor (range over {FLOOR_RUNS} micro-states / |reference|)")
     axes.flat[0].legend(fontsize=7, loc="best")
 
 
 fig, axes = plt.subplots(2, 2, figsize=(11, 8.5))
-floor = next(r for r in rows if r["knob"] == "floor")
 base = next(r for r in rows if r["knob"] == "base")
+FLOOR_RUNS = sum(r["knob"] in ("base", "floor") for r in rows)  # the base and its perturbations
 if WITH_REFERENCE:
-    plot_reference(axes, floor, base)
+    plot_reference(axes, base)
     title = f"What accuracy costs in time (profile {snakemake.params.profile}); errors below"
 else:
-    plot_knobs(axes, floor, base)
+    plot_knobs(axes, base)
     title = (f"Each numerical knob against its own accurate end (profile "
              f"{snakemake.params.profile}, no reference run); deviations below")
 fig.suptitle(f"{title} {ERROR_FLOOR_PLOT:g} drawn at {ERROR_FLOOR_PLOT:g}", fontsize=11)
