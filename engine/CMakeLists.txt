@@ -33,6 +33,7 @@ add_library(mhdem_core STATIC
   src/contact/bond_store.cpp
   src/contact/contact_modes.cpp
   src/contact/bond_kernels.cpp
+  src/contact/bonded_pair_kernels.cpp
   src/contact/pair_kernels.cpp
   src/material/mh_modulus.cpp
   src/material/mh_strength.cpp
@@ -52,19 +53,23 @@ target_link_libraries(mhdem_core PUBLIC mhdem_headers OpenMP::OpenMP_CXX Eigen3:
 set_source_files_properties(src/contact/bond_kernels.cpp
   PROPERTIES COMPILE_OPTIONS
   "${MHDEM_KERNEL_COMPILE_OPTIONS}")
-# GCC's vectorisation report of the pair passes, read by the test pair_pass_vectorised: every
-# instantiation's loop must be vectorised (an innocuous rewrite once left the 8 energy ones
-# scalar and cyclic runs 1.3-1.6x slower, docs/performance.md round 9). GCC appends to
-# it at each compile of the file; no extra build step.
-set(MHDEM_PAIR_VECTOR_REPORT ${CMAKE_BINARY_DIR}/pair_kernels_vectorised.txt
-  CACHE INTERNAL "GCC -fopt-info report of pair_kernels.cpp")
-set(pair_kernel_options ${MHDEM_KERNEL_COMPILE_OPTIONS})
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  list(APPEND pair_kernel_options -fopt-info-vec-optimized-missed=${MHDEM_PAIR_VECTOR_REPORT})
-endif()
-set_source_files_properties(src/contact/pair_kernels.cpp
-  PROPERTIES COMPILE_OPTIONS
-  "${pair_kernel_options}")
+# The vectorised pair law's two passes (pair_kernels.cpp: unbonded pairs; bonded_pair_kernels.cpp:
+# bonded pairs), each with GCC's vectorisation report, read by the test pair_pass_vectorised:
+# every instantiation's loop must be vectorised (an innocuous rewrite once left the 8 energy ones
+# scalar and cyclic runs 1.3-1.6x slower, docs/performance.md round 9). GCC appends to the
+# report at each compile of the file; no extra build step. REPORT_VAR names the report's path.
+function(mhdem_vectorised_kernels source report_var)
+  get_filename_component(stem ${source} NAME_WE)
+  set(report ${CMAKE_BINARY_DIR}/${stem}_vectorised.txt)
+  set(${report_var} ${report} CACHE INTERNAL "GCC -fopt-info report of ${stem}.cpp")
+  set(options ${MHDEM_KERNEL_COMPILE_OPTIONS})
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    list(APPEND options -fopt-info-vec-optimized-missed=${report})
+  endif()
+  set_source_files_properties(${source} PROPERTIES COMPILE_OPTIONS "${options}")
+endfunction()
+mhdem_vectorised_kernels(src/contact/pair_kernels.cpp MHDEM_PAIR_VECTOR_REPORT)
+mhdem_vectorised_kernels(src/contact/bonded_pair_kernels.cpp MHDEM_BONDED_VECTOR_REPORT)
 
 # Edges: YAML scenes, CSV particles, HDF5 results.
 add_library(mhdem_io STATIC

@@ -49,6 +49,7 @@ void BondStore::add(std::int32_t a, std::int32_t b, const BondConstants& k) {
   broke.push_back(BondBreak::intact);
   needs_exact_check.push_back(0);
   drop_dashpots(); // for all again
+  ++version;
 }
 
 void BondStore::drop_dashpots() {
@@ -60,6 +61,7 @@ void BondStore::derive() {
   inv_width.resize(width.size());
   std::transform(width.begin(), width.end(), inv_width.begin(), [](double w) { return 1.0 / w; });
   drop_dashpots();
+  ++version;
 }
 
 void BondStore::index(std::size_t particle_count) {
@@ -106,7 +108,32 @@ std::size_t BondStore::remove_broken() {
   needs_exact_check.resize(kept);
   for_each_column(*this, [&](auto& v) { v.resize(kept); });
   for (auto* v : optional_columns) v->resize(v->size() == n ? kept : 0);
+  if (kept != n) ++version;
   return n - kept;
+}
+
+void BondStore::sort_by_pair() {
+  const std::size_t n = size();
+  std::vector<std::size_t> order(n);
+  for (std::size_t k = 0; k < n; ++k) order[k] = k;
+  const auto less = [&](std::size_t a, std::size_t b) {
+    return i[a] < i[b] || (i[a] == i[b] && j[a] < j[b]);
+  };
+  if (std::is_sorted(order.begin(), order.end(), less)) return;
+  std::stable_sort(order.begin(), order.end(), less);
+  const auto permute = [&](auto& v) {
+    if (v.size() != n) return;
+    auto copy = v;
+    for (std::size_t k = 0; k < n; ++k) v[k] = copy[order[k]];
+  };
+  permute(i);
+  permute(j);
+  permute(broke);
+  permute(needs_exact_check);
+  for_each_column(*this, permute);
+  for (auto* v : {&fn_damp, &fs_damp, &m_damp, &dashpot_normal, &dashpot_shear, &dashpot_rolling})
+    permute(*v);
+  ++version;
 }
 
 void BondStore::clear() {
@@ -118,6 +145,7 @@ void BondStore::clear() {
   drop_dashpots();
   breaks.clear();
   activated = 0;
+  ++version;
 }
 
 std::int64_t BondStore::broken_count(BondBreak type) const {

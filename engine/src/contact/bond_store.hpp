@@ -55,7 +55,8 @@ inline BondConstants bond_constants(const material::BondGeometry& g,
 
 class BondStore {
 public:
-  // Storage indices of the two disks, i < j.
+  // Storage indices of the two disks, i < j; bonds sorted by (i, j) (the pair list's order of
+  // its bonded pairs, ContactStore).
   std::vector<std::int32_t> i, j;
   // Constants.
   std::vector<double> kn, ks, kr, width, mean_thickness, min_thickness, area, shear_factor,
@@ -88,6 +89,9 @@ public:
 
   std::vector<BondBreakEvent> breaks; // the whole run, in (time, bond index) order
   std::int64_t activated = 0;         // bonds created by activation
+  // Changes whenever bonds are added, removed or restored: the pair list lays its bonded pairs
+  // out again when it was laid out for another version (ContactStore::bond_layout_version).
+  std::uint64_t version = 1;
 
   std::size_t size() const { return i.size(); }
   bool dashpots_prepared() const {
@@ -102,6 +106,8 @@ public:
   void index(std::size_t particle_count);
   // Removes the bonds flagged in `broke` (keeping the order of the others); returns how many.
   std::size_t remove_broken();
+  // Sorts the bonds by (i, j) (every column with them); bonds are added in any order.
+  void sort_by_pair();
   void clear();
   std::int64_t broken_count(BondBreak type) const;
 

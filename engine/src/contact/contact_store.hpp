@@ -1,6 +1,9 @@
 #pragma once
 // Neighbour pairs (gap < skin) with the spring history of each pair, kept across neighbour-list
-// rebuilds. Pairs are sorted by (i, j), i < j, so a rebuild merges old history in linear time.
+// rebuilds. The bonded pairs come first, in the order of the bond store (sorted by (i, j)), so
+// that pair slot q < bonded_count is bond q and one pass evaluates both parts of a bonded contact
+// (bonded_pair_forces); the unbonded pairs follow, sorted by (i, j), i < j. Both runs sorted, a
+// rebuild merges old history in linear time.
 
 #include <cstdint>
 #include <vector>
@@ -89,13 +92,26 @@ public:
 
   std::size_t size() const { return i.size(); }
 
-  // Replaces the pair list (sorted by (i, j)); pairs present before keep their history.
+  // Slots [0, bonded_count) are the bonds given to the last rebuild or lay_out_bonds, in their
+  // order; bond_layout_version is the BondStore::version they were laid out for.
+  std::size_t bonded_count = 0;
+  std::uint64_t bond_layout_version = 0;
+
+  // Replaces the pair list (new_i, new_j sorted by (i, j)) by the union of it and the bonded
+  // pairs (bond_i, bond_j sorted by (i, j), every bonded pair in the list whatever its gap),
+  // bonded pairs first; pairs present before keep their history.
   void rebuild(std::vector<std::int32_t> new_i, std::vector<std::int32_t> new_j,
-               std::size_t particle_count);
+               std::size_t particle_count, const std::vector<std::int32_t>& bond_i = {},
+               const std::vector<std::int32_t>& bond_j = {});
+  // The same pairs laid out again for another set of bonds (after bonds were added or broke).
+  void lay_out_bonds(const std::vector<std::int32_t>& bond_i,
+                     const std::vector<std::int32_t>& bond_j, std::size_t particle_count);
 
   std::int64_t active_count() const; // pairs whose total normal force is positive
   // The slot of pair (a, b), a < b, or -1.
   std::int64_t find(std::int32_t a, std::int32_t b) const;
+  // The slots in (i, j) order (the two sorted runs merged).
+  std::vector<std::int32_t> slots_in_pair_order() const;
 
 private:
   void build_particle_index(std::size_t particle_count);

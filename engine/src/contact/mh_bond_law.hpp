@@ -201,13 +201,14 @@ template <bool PerBondFloor>
 }
 
 // The exact strength (log10, log, pow) of the bonds [begin, end) that flag_exact_checks flagged:
-// zeroes the force of those that break and says how in `broke` (the others are left intact: the
-// store keeps `broke` intact but in the step a bond breaks). Each bond's outcome depends on its
+// zeroes the force of those that break, says how in `broke` (the others are left intact: the
+// store keeps `broke` intact but in the step a bond breaks) and calls drop_load(q) to take the
+// bond part out of the load of bond q. Each bond's outcome depends on its
 // own columns only, so it is evaluated right after its chunk (still in L1), on the thread that
 // wrote it. Not inlined, as flag_exact_checks.
-template <bool Energy, bool PerBondFloor>
+template <bool Energy, bool PerBondFloor, class DropLoad>
 [[gnu::noinline]] void break_flagged_bonds(const BondForceArgs& a, std::int64_t begin,
-                                           std::int64_t end) {
+                                           std::int64_t end, const DropLoad& drop_load) {
   BondStore& b = *a.bonds;
   const BondStrengthLaw& law = *a.law;
   for (std::int64_t q = begin; q < end; ++q) {
@@ -230,57 +231,129 @@ template <bool Energy, bool PerBondFloor>
     if (failure == BondBreak::intact) continue;
     b.broke[q] = failure;
     b.normal_force[q] = 0.0;
-    b.load[q] = PairLoad{};
+    drop_load(q);
     if constexpr (Energy) b.fn_damp[q] = b.fs_damp[q] = b.m_damp[q] = 0.0;
   }
 }
 
-// Writes each bond's force into its slots and flags in `broke` the bonds that break this step
-// (their force is already zero). Called inside a parallel region (orphaned: ends with a
-// barrier). Damping: needs the dashpot columns prepared (prepare_bond_dashpots).
-// Energy: also writes the dashpot parts into bonds->fn_damp, fs_damp, m_damp (sized by the
-// caller). Per chunk of each thread's share: the springs advanced and the forces written as if
-// intact (a vectorised loop), the bonds the strength bound cannot clear flagged
-// (flag_exact_checks), and those alone given the exact strength (break_flagged_bonds).
+// The bond columns the bond part reads and writes, read once into locals: the stores through
+// double* would otherwise make the compiler reload every column's data pointer on each bond.
+struct BondLaneView {
+  const double *kn, *ks, *kr, *mean_thickness, *dashpot_normal, *dashpot_shear, *dashpot_rolling;
+  double *normal_displacement, *shear_force, *moment, *normal_strain_rate, *shear_strain_rate,
+      *normal_force, *fn_damp, *fs_damp, *m_damp;
+  double dt;
+};
+
+inline BondLaneView bond_lane_view(BondStore& b, double dt) {
+  return {b.kn.data(),
+          b.ks.data(),
+          b.kr.data(),
+          b.mean_thickness.data(),
+          b.dashpot_normal.data(),
+          b.dashpot_shear.data(),
+          b.dashpot_rolling.data(),
+          b.normal_displacement.data(),
+          b.shear_force.data(),
+          b.moment.data(),
+          b.normal_strain_rate.data(),
+          b.shear_strain_rate.data(),
+          b.normal_force.data(),
+          b.fn_damp.data(),
+          b.fs_damp.data(),
+          b.m_damp.data(),
+          dt};
+}
+
+// The bond part of bond q (physics.md §1.3–1.5) given its disks' relative motion: advances its
+// springs, writes its strain rates and normal force (and its dashpot parts when Energy) and
+// returns its load, as if intact (the strength check follows per chunk). Inlined into each loop
+// that calls it (the bond pass alone, bonded_pair_forces), so each evaluates it alike.
+template <bool Damping, bool Energy>
+[[gnu::always_inline]] inline PairLoad bond_lane(const BondLaneView& v, std::int64_t q,
+                                                 PairKinematics kin, double ri, double rj,
+                                                 double wi, double wj) {
+  const double dt = v.dt;
+  const double d = kin.d, nx = kin.nx, ny = kin.ny, tx = kin.tx, ty = kin.ty;
+  const double approach_rate = kin.approach_rate, slip_rate = kin.slip_rate;
+  const double rotation_rate = wi - wj;
+
+  const double un = v.normal_displacement[q] + approach_rate * dt;
+  v.normal_displacement[q] = un;
+  const double fn = v.kn[q] * un;
+  const double fs = v.shear_force[q] - v.ks[q] * slip_rate * dt;
+  v.shear_force[q] = fs;
+  const double m = v.moment[q] - v.kr[q] * rotation_rate * dt;
+  v.moment[q] = m;
+
+  const double t = v.mean_thickness[q];
+  v.normal_strain_rate[q] = std::abs(approach_rate) / t;
+  v.shear_strain_rate[q] = std::abs(slip_rate) / t;
+  v.normal_force[q] = fn;
+  double f_normal = fn, f_shear = fs, moment = m;
+  if constexpr (Damping) {
+    // While the disks overlap, the particle kernel carries the dashpots of this contact.
+    const bool apart = d >= ri + rj;
+    // Each sum as the single-pass kernel wrote it (x += a * b), then a select: the same
+    // contraction into an FMA as before, so the vectorised pass stays bitwise identical.
+    const double fn_damped = f_normal + v.dashpot_normal[q] * approach_rate;
+    const double fs_damped = f_shear - v.dashpot_shear[q] * slip_rate;
+    const double m_damped = moment - v.dashpot_rolling[q] * rotation_rate;
+    f_normal = apart ? fn_damped : f_normal;
+    f_shear = apart ? fs_damped : f_shear;
+    moment = apart ? m_damped : moment;
+  }
+  if constexpr (Energy) {
+    v.fn_damp[q] = f_normal - fn;
+    v.fs_damp[q] = f_shear - fs;
+    v.m_damp[q] = moment - m;
+  }
+  PairLoad load;
+  load.fx = -f_normal * nx + f_shear * tx;
+  load.fy = -f_normal * ny + f_shear * ty;
+  load.torque[0] = ri * f_shear + moment;
+  load.torque[1] = rj * f_shear - moment;
+  return load;
+}
+
+// The strength bound's arguments for the bonds of `a` this step: one floor for all bonds when
+// they share sigma_w (lumped or dry mode), else each bond's own (grid mode).
+inline ExactCheckArgs exact_check_args(const BondForceArgs& a, bool per_bond_floor) {
+  const BondStrengthLaw& law = *a.law;
+  const double log10_min_rate = std::log10(law.mh.rate.min_rate);
+  const double n_phi = material::mohr_coulomb_n_phi(law.mh);
+  const StrengthFloorScales shared_scales =
+      law.strength_bound && !per_bond_floor
+          ? strength_floor_scales(strength_floor(a.water_pressure, law.mh, log10_min_rate), n_phi)
+          : StrengthFloorScales{};
+  return {
+      &law.mh, a.bond_water_pressure, shared_scales,       envelope_floor_table(), log10_min_rate,
+      n_phi,   law.thickness,         1.0 / law.thickness, law.strength_bound};
+}
+
+// The bond part alone, each bond's kinematics from its disks: writes each bond's force into
+// b.load and flags in `broke` the bonds that break this step (their force is already zero).
+// The engine evaluates bonds with their pairs (bonded_pair_forces, the same bond_lane); this pass
+// is the reference its tests compare with, and what the bond law's unit tests step.
+// Called inside a parallel region (orphaned: ends with a barrier). Damping: needs the dashpot
+// columns prepared (prepare_bond_dashpots). Energy: also writes the dashpot parts into
+// bonds->fn_damp, fs_damp, m_damp (sized by the caller). Per chunk of each thread's share: the
+// springs advanced and the forces written as if intact (a vectorised loop), the bonds the
+// strength bound cannot clear flagged (flag_exact_checks), and those alone given the exact
+// strength (break_flagged_bonds).
 template <bool Damping, bool Energy, bool PerBondFloor>
 void bond_forces_pass(const BondForceArgs& a) {
   const ParticleSet& p = *a.particles;
   BondStore& b = *a.bonds;
-  const BondStrengthLaw& law = *a.law;
-  const double dt = a.dt, lz = law.thickness, inv_lz = 1.0 / lz;
   const std::int64_t n = static_cast<std::int64_t>(b.size());
-  // Strength bound: one floor for all bonds when they share sigma_w (lumped or dry mode), else
-  // each bond's own (grid mode).
-  const bool bound = law.strength_bound;
-  const double log10_min_rate = std::log10(law.mh.rate.min_rate);
-  const double n_phi = material::mohr_coulomb_n_phi(law.mh);
-  const StrengthFloorScales shared_scales =
-      bound && !PerBondFloor
-          ? strength_floor_scales(strength_floor(a.water_pressure, law.mh, log10_min_rate), n_phi)
-          : StrengthFloorScales{};
-  const double* const floor_table = envelope_floor_table();
-  // Array pointers in locals: the stores below through double* would otherwise make the
-  // compiler reload every vector's data pointer on each bond.
   const double *const x = p.x.data(), *const y = p.y.data(), *const vx = p.vx.data(),
                       *const vy = p.vy.data(), *const omega = p.omega.data(),
                       *const radius = p.r.data();
   const std::int32_t *const bi = b.i.data(), *const bj = b.j.data();
-  const double *const kn = b.kn.data(), *const ks = b.ks.data(), *const kr = b.kr.data(),
-                      *const mean_thickness = b.mean_thickness.data();
-  [[maybe_unused]] const double *const dashpot_normal = b.dashpot_normal.data(),
-                                       *const dashpot_shear = b.dashpot_shear.data(),
-                                       *const dashpot_rolling = b.dashpot_rolling.data();
-  double *const normal_displacement = b.normal_displacement.data(),
-                *const shear_force = b.shear_force.data(), *const moment_store = b.moment.data(),
-                *const normal_strain_rate = b.normal_strain_rate.data(),
-                *const shear_strain_rate = b.shear_strain_rate.data(),
-                *const normal_force = b.normal_force.data();
   PairLoad* const load = b.load.data();
-  [[maybe_unused]] double *const fn_damp = b.fn_damp.data(), *const fs_damp = b.fs_damp.data(),
-                                 *const m_damp = b.m_damp.data();
-  const ExactCheckArgs checks{
-      &law.mh, a.bond_water_pressure, shared_scales, floor_table, log10_min_rate, n_phi, lz, inv_lz,
-      bound};
+  const BondLaneView lanes = bond_lane_view(b, a.dt);
+  const ExactCheckArgs checks = exact_check_args(a, PerBondFloor);
+  const auto drop_load = [load](std::int64_t q) { load[q] = PairLoad{}; };
   // Each thread's share in chunks, each through two vector loops: the springs and forces, then
   // the strength bound on the forces just written (still in L1); then the exact strength of the
   // bonds the bound did not clear (a few a step). As one loop the body needed
@@ -293,55 +366,16 @@ void bond_forces_pass(const BondForceArgs& a) {
 #pragma omp simd
     for (std::int64_t q = chunk; q < chunk_end; ++q) {
       const std::int32_t i = bi[q], j = bj[q];
-      // Each particle value read once, into a local: the stores below through double* may alias
-      // the particle arrays for all the compiler knows, so every later radius[i] was a gather
-      // again (4 of the loop's 16 gathers, docs/performance.md round 8).
+      // Each particle value read once, into a local (docs/performance.md round 8).
       const double ri = radius[i], rj = radius[j], wi = omega[i], wj = omega[j];
       const double dx = x[j] - x[i], dy = y[j] - y[i];
       const PairKinematics kin =
           pair_kinematics(dx, dy, dx * dx + dy * dy, vx[i] - vx[j], vy[i] - vy[j], wi, wj, ri, rj);
-      const double d = kin.d, nx = kin.nx, ny = kin.ny, tx = kin.tx, ty = kin.ty;
-      const double approach_rate = kin.approach_rate, slip_rate = kin.slip_rate;
-      const double rotation_rate = wi - wj;
-
-      const double un = normal_displacement[q] + approach_rate * dt;
-      normal_displacement[q] = un;
-      const double fn = kn[q] * un;
-      const double fs = shear_force[q] - ks[q] * slip_rate * dt;
-      shear_force[q] = fs;
-      const double m = moment_store[q] - kr[q] * rotation_rate * dt;
-      moment_store[q] = m;
-
-      const double t = mean_thickness[q];
-      normal_strain_rate[q] = std::abs(approach_rate) / t;
-      shear_strain_rate[q] = std::abs(slip_rate) / t;
-      normal_force[q] = fn;
-      double f_normal = fn, f_shear = fs, moment = m;
-      if constexpr (Damping) {
-        // While the disks overlap, the particle kernel carries the dashpots of this contact.
-        const bool apart = d >= ri + rj;
-        // Each sum as the single-pass kernel wrote it (x += a * b), then a select: the same
-        // contraction into an FMA as before, so the vectorised pass stays bitwise identical.
-        const double fn_damped = f_normal + dashpot_normal[q] * approach_rate;
-        const double fs_damped = f_shear - dashpot_shear[q] * slip_rate;
-        const double m_damped = moment - dashpot_rolling[q] * rotation_rate;
-        f_normal = apart ? fn_damped : f_normal;
-        f_shear = apart ? fs_damped : f_shear;
-        moment = apart ? m_damped : moment;
-      }
-      if constexpr (Energy) {
-        fn_damp[q] = f_normal - fn;
-        fs_damp[q] = f_shear - fs;
-        m_damp[q] = moment - m;
-      }
-      load[q].fx = -f_normal * nx + f_shear * tx;
-      load[q].fy = -f_normal * ny + f_shear * ty;
-      load[q].torque[0] = ri * f_shear + moment;
-      load[q].torque[1] = rj * f_shear - moment;
+      load[q] = bond_lane<Damping, Energy>(lanes, q, kin, ri, rj, wi, wj);
     }
     // Most chunks have no bond near its strength: nothing to evaluate exactly.
     if (flag_exact_checks<PerBondFloor>(b, chunk, chunk_end, checks))
-      break_flagged_bonds<Energy, PerBondFloor>(a, chunk, chunk_end);
+      break_flagged_bonds<Energy, PerBondFloor>(a, chunk, chunk_end, drop_load);
   }
 #pragma omp barrier
 }

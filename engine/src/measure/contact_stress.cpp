@@ -27,11 +27,11 @@ StressTensor contact_stress(const Simulation& sim) {
   const ParticleSet& p = sim.particles;
   BranchSums s;
   const auto& c = sim.pairs;
+  // A bonded pair's load holds its bond part (physics.md §8: bond forces count), also while
+  // its disks are apart.
   for (std::size_t q = 0; q < c.size(); ++q)
-    if (c.normal_force[q] != 0.0 || c.shear_force_total[q] != 0.0)
+    if (q < c.bonded_count || c.normal_force[q] != 0.0 || c.shear_force_total[q] != 0.0)
       s.add(p, c.i[q], c.j[q], c.load[q]);
-  const auto& b = sim.bonds; // bond forces count (physics.md §8)
-  for (std::size_t q = 0; q < b.size(); ++q) s.add(p, b.i[q], b.j[q], b.load[q]);
   double sxx = s.xx, syy = s.yy;
   for (int w = 0; w < kWallCount; ++w) {
     const auto& wc = sim.wall_contacts[w];

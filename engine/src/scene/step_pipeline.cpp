@@ -19,9 +19,14 @@ template <bool Energy> PairKernel pick_pair_kernel(bool rolling, bool damping, b
 
 template <bool Energy> void pick_kernels(StepPipeline& p, bool rolling, bool damping, bool bonds) {
   p.pair_kernel = pick_pair_kernel<Energy>(rolling, damping, bonds);
-  if (bonds)
-    p.bond_kernel =
-        damping ? &contact::bond_forces<true, Energy> : &contact::bond_forces<false, Energy>;
+  if (bonds) {
+    if (rolling)
+      p.bond_kernel = damping ? &contact::bonded_pair_forces<true, true, Energy>
+                              : &contact::bonded_pair_forces<true, false, Energy>;
+    else
+      p.bond_kernel = damping ? &contact::bonded_pair_forces<false, true, Energy>
+                              : &contact::bonded_pair_forces<false, false, Energy>;
+  }
   p.wall_kernel =
       damping ? &contact::wall_forces<true, Energy> : &contact::wall_forces<false, Energy>;
 }
@@ -36,7 +41,7 @@ StepPipeline build_pipeline(const Effects& effects, bool energy) {
     pick_kernels<true>(p, rolling, damping, bonds);
   else
     pick_kernels<false>(p, rolling, damping, bonds);
-  p.gather_kernel = bonds ? &contact::gather_forces<true> : &contact::gather_forces<false>;
+  p.gather_kernel = &contact::gather_forces;
   p.energy = energy;
 
   p.passes = {"integrate_first_half", "neighbour_update", "contact_forces"};

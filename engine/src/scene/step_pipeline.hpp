@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "contact/bonded_pair_forces.hpp"
 #include "contact/mh_bond_law.hpp"
 #include "contact/pair_forces.hpp"
 #include "mhdem/scene.hpp"
@@ -13,9 +14,9 @@
 namespace mhdem::scene {
 
 using PairKernel = void (*)(const contact::PairForceArgs&);
-using BondKernel = void (*)(const contact::BondForceArgs&);
-using GatherKernel = void (*)(ParticleSet&, const contact::ContactStore&,
-                              const contact::BondStore*);
+// The bonded pairs (both parts of each, contact::bonded_pair_forces); pair_kernel does the rest.
+using BondKernel = void (*)(const contact::PairForceArgs&, const contact::BondForceArgs&);
+using GatherKernel = void (*)(ParticleSet&, const contact::ContactStore&);
 using WallKernel = void (*)(ParticleSet&, Walls&, contact::WallContacts*,
                             const contact::ContactParameters&, double);
 

@@ -29,6 +29,7 @@ void state(Archive& a, ParticleSet& p) {
 void state(Archive& a, contact::ContactStore& c) {
   a(c.i);
   a(c.j);
+  a(c.bonded_count);
   a(c.history.shear_force);
   a(c.history.rolling_moment);
   a(c.history.delta_max);

@@ -138,7 +138,8 @@ void Simulation::refresh_bond_water_pressure() {
 
 void Simulation::rebuild_neighbours() {
   NeighbourPairs np = find_neighbour_pairs(particles, skin_);
-  pairs.rebuild(std::move(np.i), std::move(np.j), particles.size());
+  pairs.rebuild(std::move(np.i), std::move(np.j), particles.size(), bonds.i, bonds.j);
+  pairs.bond_layout_version = bonds.version;
   contact::prepare_pair_constants(particles, pairs, params_); // radii, masses, k: fixed in a run
   auto candidates = find_wall_candidates(particles, walls, skin_);
   for (int w = 0; w < kWallCount; ++w) wall_contacts[w].rebuild(std::move(candidates[w]));
@@ -163,7 +164,20 @@ bool Simulation::neighbours_stale() const {
   return stale;
 }
 
+// The bonded pairs first, in bond order (bonded_pair_forces reads bond q at pair slot q), after
+// bonds were added, broke or were restored.
+void Simulation::lay_out_bonded_pairs() {
+  pairs.lay_out_bonds(bonds.i, bonds.j, particles.size());
+  pairs.bond_layout_version = bonds.version;
+  contact::prepare_pair_constants(particles, pairs, params_);
+}
+
 void Simulation::compute_forces() {
+  if (pairs.bond_layout_version != bonds.version) lay_out_bonded_pairs();
+  // A restored pair list has no constants (they are derived): made now, so that its pairs run the
+  // vectorised pass at once (bitwise the scalar law's results, as on the run that wrote it).
+  if (pairs.constants.size() != pairs.size())
+    contact::prepare_pair_constants(particles, pairs, params_);
   const contact::PairForceArgs args{&particles, &pairs, &params_, dt_};
   const contact::BondForceArgs bond_args{&particles,
                                          &bonds,
@@ -187,15 +201,15 @@ void Simulation::compute_forces() {
   // master's laps see every thread done.
 #pragma omp parallel num_threads(thread_team(particles.size()))
   {
-    pipeline_.pair_kernel(args);
+    pipeline_.pair_kernel(args); // the unbonded pairs
     if (with_bonds) {
 #pragma omp master
       timings.lap(StepPhase::contacts);
-      pipeline_.bond_kernel(bond_args);
+      pipeline_.bond_kernel(args, bond_args); // the bonded pairs, both parts
 #pragma omp master
       timings.lap(StepPhase::bonds);
     }
-    pipeline_.gather_kernel(particles, pairs, &bonds); // omp for: implicit barriers before
+    pipeline_.gather_kernel(particles, pairs); // omp for: implicit barriers before
   }
   pipeline_.wall_kernel(particles, walls, wall_contacts.data(), params_, dt_);
   if (pipeline_.energy) {
@@ -261,6 +275,7 @@ void Simulation::add_bond(std::int32_t a, std::int32_t b, const contact::BondCon
 
 void Simulation::finish_adding_bonds() {
   bonds.activated = static_cast<std::int64_t>(bonds.size());
+  bonds.sort_by_pair();
   bonds.index(particles.size());
   refresh_bond_water_pressure();
   // Bonds start stress-free, so the current forces stay valid (a second force pass in the same
@@ -786,7 +801,7 @@ ContactSnapshot Simulation::contact_snapshot() const {
     cs.ny.push_back(ny);
     cs.bonded.push_back(bonded ? 1 : 0);
   };
-  // The bond part of each bonded pair, keyed by pair slot (bonds always lie within the skin).
+  // The bond part of each bonded pair, keyed by pair slot (every bonded pair is in the pair list).
   std::vector<std::int64_t> bond_of_pair(pairs.size(), -1);
   for (std::size_t b = 0; b < bonds.size(); ++b) {
     const std::int64_t slot = pairs.find(bonds.i[b], bonds.j[b]);

@@ -105,6 +105,7 @@ public:
   const contact::ContactParameters& contact_parameters() const { return params_; }
   const scene::StepPipeline& pipeline() const { return pipeline_; }
   void rebuild_neighbours();
+  void lay_out_bonded_pairs();
 
   // Measurements.
   double kinetic_energy() const;

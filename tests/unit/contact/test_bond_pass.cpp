@@ -1,7 +1,9 @@
 // The bond force pass over many bonds (split per thread and in chunks, each through two vector
 // loops: mh_bond_law.hpp) gives every bond exactly what the same pass gives that bond alone, on
 // one thread and on two: no bond of a chunk or thread boundary is skipped, counted twice or read
-// from another bond's lane.
+// from another bond's lane. And the engine's bonded pair pass (bonded_pair_forces.hpp: both parts
+// of a bonded contact in one loop) gives every pair and every bond exactly what the unbonded pair
+// pass and this bond pass give them.
 
 #include <gtest/gtest.h>
 
@@ -12,7 +14,9 @@
 
 #include <omp.h>
 
+#include "contact/bonded_pair_forces.hpp"
 #include "contact/mh_bond_law.hpp"
+#include "contact/pair_forces.hpp"
 #include "material/bond_geometry.hpp"
 #include "material/mh_modulus.hpp"
 #include "support/uniform_sequence.hpp"
@@ -108,15 +112,20 @@ template <class T> bool same_bits(const T& a, const T& b) {
   return std::memcmp(&a, &b, sizeof(T)) == 0;
 }
 
-// Every column the pass writes, bond `q` of `all` against bond 0 of `alone`.
-void expect_same_bond(const BondStore& all, std::size_t q, const BondStore& alone) {
+// Every state column the passes write (all but the load), bond `q` of `a` against bond `r` of `b`.
+void expect_same_bond_state(const BondStore& a, std::size_t q, const BondStore& b, std::size_t r) {
   for (auto m :
        {&BondStore::normal_displacement, &BondStore::shear_force, &BondStore::moment,
         &BondStore::normal_force, &BondStore::normal_strain_rate, &BondStore::shear_strain_rate,
         &BondStore::fn_damp, &BondStore::fs_damp, &BondStore::m_damp})
-    ASSERT_TRUE(same_bits((all.*m)[q], (alone.*m)[0])) << "bond " << q;
+    ASSERT_TRUE(same_bits((a.*m)[q], (b.*m)[r])) << "bond " << q;
+  ASSERT_EQ(a.broke[q], b.broke[r]) << "bond " << q;
+}
+
+// Every column the pass writes, bond `q` of `all` against bond 0 of `alone`.
+void expect_same_bond(const BondStore& all, std::size_t q, const BondStore& alone) {
+  expect_same_bond_state(all, q, alone, 0);
   ASSERT_TRUE(same_bits(all.load[q], alone.load[0])) << "bond " << q;
-  ASSERT_EQ(all.broke[q], alone.broke[0]) << "bond " << q;
 }
 
 void check(bool grid) {
@@ -146,6 +155,159 @@ TEST(BondPass, EveryBondIsWhatThePassGivesItAloneLumped) {
 
 TEST(BondPass, EveryBondIsWhatThePassGivesItAloneGrid) {
   check(true);
+}
+
+// The scene's disk pairs all in the pair list, two in three bonded; each pair's particle part
+// with a spring history (sliding and sticking, loading and unloading).
+struct PairedScene {
+  Scene scene;
+  std::vector<std::int32_t> pair_i, pair_j; // every disk pair, in (i, j) order
+  std::vector<std::size_t> bonded;          // the scene's bonds in the pair list
+  std::vector<double> shear, rolling, delta_max, pressure;
+  std::vector<std::int32_t> bond_broken;
+
+  PairedScene() {
+    scene.params.kun = scene.params.kn / 0.95;
+    scene.params.friction = 0.5;
+    scene.params.bond_friction = 0.3;
+    test::UniformSequence uniform(24681357);
+    for (int k = 0; k < kBonds; ++k) {
+      pair_i.push_back(scene.specs[k].a);
+      pair_j.push_back(scene.specs[k].b);
+      if (k % 3 != 2) bonded.push_back(static_cast<std::size_t>(k));
+      shear.push_back((uniform() - 0.5) * 6e3);
+      rolling.push_back((uniform() - 0.5) * 10.0);
+      delta_max.push_back(uniform() * 1e-5);
+      bond_broken.push_back(k % 3 == 2 && k % 2 == 0); // some unbonded pairs slide with mu^b
+      pressure.push_back(kSigmaW * (0.5 + (k % 7) / 7.0));
+    }
+  }
+
+  BondStore bonds() const {
+    BondStore b;
+    for (std::size_t k : bonded) {
+      const BondStore one = scene.store(k, 1);
+      b.add(one.i[0], one.j[0], scene.specs[k].constants);
+      b.normal_displacement.back() = one.normal_displacement[0];
+      b.shear_force.back() = one.shear_force[0];
+      b.moment.back() = one.moment[0];
+    }
+    b.index(scene.p.size());
+    prepare_bond_dashpots(scene.p, b, scene.params);
+    for (auto* v : {&b.fn_damp, &b.fs_damp, &b.m_damp}) v->resize(b.size());
+    return b;
+  }
+  std::vector<double> bond_pressure() const {
+    std::vector<double> out;
+    for (std::size_t k : bonded) out.push_back(pressure[k]);
+    return out;
+  }
+
+  // The pair list (bonded pairs first when `with` is given), each pair's history set.
+  ContactStore pairs(const ParticleSet& p, const BondStore* with) const {
+    ContactStore c;
+    c.rebuild(pair_i, pair_j, p.size(), with ? with->i : std::vector<std::int32_t>{},
+              with ? with->j : std::vector<std::int32_t>{});
+    for (std::size_t k = 0; k < pair_i.size(); ++k) {
+      const auto q = static_cast<std::size_t>(c.find(pair_i[k], pair_j[k]));
+      c.history.shear_force[q] = shear[k];
+      c.history.rolling_moment[q] = rolling[k];
+      c.history.delta_max[q] = delta_max[k];
+      c.history.bond_broken[q] = bond_broken[k];
+    }
+    prepare_pair_constants(p, c, scene.params);
+    c.work.resize(c.size());
+    return c;
+  }
+};
+
+enum class Constants { fresh, stale, none };
+
+// Pair q's particle part in `a` against pair r's in `b`, every column the pair passes write.
+void expect_same_pair(const ContactStore& a, std::size_t q, const ContactStore& b, std::size_t r) {
+  for (auto m : {&PairHistory::shear_force, &PairHistory::rolling_moment, &PairHistory::delta_max})
+    ASSERT_TRUE(same_bits((a.history.*m)[q], (b.history.*m)[r])) << "pair " << q;
+  for (auto m :
+       {&ContactStore::normal_force, &ContactStore::shear_force_total, &ContactStore::moment_total})
+    ASSERT_TRUE(same_bits((a.*m)[q], (b.*m)[r])) << "pair " << q;
+  for (auto m : {&ContactWork::fn_damp, &ContactWork::fs_damp, &ContactWork::m_damp,
+                 &ContactWork::slip, &ContactWork::hysteresis, &ContactWork::kink})
+    ASSERT_TRUE(same_bits((a.work.*m)[q], (b.work.*m)[r])) << "pair " << q;
+}
+
+template <bool Energy> void check_bonded_pairs(bool grid, Constants constants) {
+  const PairedScene s;
+  ParticleSet p = s.scene.p;
+  const ContactParameters& k = s.scene.params;
+  const std::vector<double> pressure = s.bond_pressure();
+  // The references: the unbonded pass over every pair, the bond pass alone over every bond.
+  ContactStore pairs_alone = s.pairs(p, nullptr);
+  BondStore bonds_alone = s.bonds();
+  if (constants == Constants::stale) // radii changed since the constants were made
+    for (std::size_t m = 0; m < p.size(); m += 5) p.r[m] *= 1.0 + 1e-12;
+  if (constants == Constants::none) pairs_alone.constants.clear();
+  const BondForceArgs alone_args{
+      &p, &bonds_alone, &s.scene.law, kSigmaW, grid ? pressure.data() : nullptr, kDt};
+#pragma omp parallel num_threads(1)
+  {
+    pair_forces<true, true, true, Energy>({&p, &pairs_alone, &k, kDt});
+    bond_forces<true, Energy>(alone_args);
+  }
+  int broken = 0, stale = 0;
+  for (int threads : {1, 2}) {
+    const ParticleSet& p0 = s.scene.p;
+    BondStore bonds = s.bonds();
+    ContactStore pairs = s.pairs(p0, &bonds);
+    ASSERT_EQ(pairs.bonded_count, bonds.size());
+    if (constants == Constants::none) pairs.constants.clear();
+    const PairForceArgs args{&p, &pairs, &k, kDt};
+    const BondForceArgs bond_args{
+        &p, &bonds, &s.scene.law, kSigmaW, grid ? pressure.data() : nullptr, kDt};
+#pragma omp parallel num_threads(threads)
+    {
+      pair_forces<true, true, true, Energy>(args);
+      bonded_pair_forces<true, true, Energy>(args, bond_args);
+    }
+    broken = stale = 0;
+    for (std::size_t m = 0; m < s.pair_i.size(); ++m) {
+      const auto q = static_cast<std::size_t>(pairs.find(s.pair_i[m], s.pair_j[m]));
+      const auto r = static_cast<std::size_t>(pairs_alone.find(s.pair_i[m], s.pair_j[m]));
+      expect_same_pair(pairs, q, pairs_alone, r);
+      stale += constants == Constants::stale &&
+               pairs.needs_scalar_pass[q] == ContactStore::kStaleConstants;
+      PairLoad expected = pairs_alone.load[r];
+      if (q < pairs.bonded_count) {
+        expect_same_bond_state(bonds, q, bonds_alone, q);
+        const bool intact = bonds_alone.broke[q] == BondBreak::intact;
+        broken += !intact;
+        const PairLoad& b = bonds_alone.load[q];
+        if (intact) // the bond part added to the particle part, field by field
+          expected = {expected.fx + b.fx,
+                      expected.fy + b.fy,
+                      {expected.torque[0] + b.torque[0], expected.torque[1] + b.torque[1]}};
+      }
+      ASSERT_TRUE(same_bits(pairs.load[q], expected)) << "pair " << q << ", " << threads;
+    }
+  }
+  // Bonds break in the scene (the broken ones leave the particle part alone in the load), and
+  // the stale-constant case reaches the scalar law in the bonded pass.
+  EXPECT_GT(broken, static_cast<int>(s.bonded.size()) / 20);
+  if (constants == Constants::stale) {
+    EXPECT_GT(stale, 10);
+  }
+}
+
+TEST(BondedPairPass, EachPartIsWhatItsOwnPassGivesLumped) {
+  check_bonded_pairs<false>(false, Constants::fresh);
+}
+TEST(BondedPairPass, EachPartIsWhatItsOwnPassGivesGridWithEnergy) {
+  check_bonded_pairs<true>(true, Constants::fresh);
+}
+TEST(BondedPairPass, EachPartIsWhatItsOwnPassGivesWithStaleConstants) {
+  check_bonded_pairs<true>(false, Constants::stale);
+}
+TEST(BondedPairPass, EachPartIsWhatItsOwnPassGivesWithoutConstants) {
+  check_bonded_pairs<false>(false, Constants::none);
 }
 
 } // namespace

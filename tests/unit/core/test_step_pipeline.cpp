@@ -35,7 +35,7 @@ TEST(StepPipeline, PicksOneKernelPerEffectCombination) {
   EXPECT_EQ(build_pipeline(b).bond_kernel, nullptr); // no bond pass unless declared
   b.bonds = true;
   EXPECT_EQ(build_pipeline(b).pair_kernel, (&contact::pair_forces<true, true, true>));
-  EXPECT_EQ(build_pipeline(b).bond_kernel, (&contact::bond_forces<true>));
+  EXPECT_EQ(build_pipeline(b).bond_kernel, (&contact::bonded_pair_forces<true, true>));
 }
 
 } // namespace
