@@ -434,17 +434,30 @@ measure::ContactWorkSums stretch_work(const ParticleSet& p, const ContactSlots& 
   return {released, hysteresis, kinks, normal, tangential, rolling};
 }
 
-// The work of every slot: blocks in parallel (each thread reads the slots its force pass wrote),
-// then the blocks' sums in block order.
-measure::ContactWorkSums contact_work(const ParticleSet& p, const ContactSlots& c, double dt,
+// The work of every slot: blocks in parallel, then the blocks' sums in block order. The slots
+// [0, split) and [split, size) (a pair list's bonded and unbonded runs) are blocked apart and
+// shared out among the threads each as its force pass shares it, so that each thread reads the
+// slots it wrote: read by the other core, they cost the next step's pass a transfer of every
+// such cache line (two threads with the energy ledger ran no faster than one in that pass).
+measure::ContactWorkSums contact_work(const ParticleSet& p, const ContactSlots& c,
+                                      std::size_t split, double dt,
                                       std::vector<measure::ContactWorkSums>& blocks) {
-  const std::size_t count = (c.size + kWorkBlock - 1) / kWorkBlock;
+  const std::size_t first_run = (split + kWorkBlock - 1) / kWorkBlock;
+  const std::size_t count = first_run + (c.size - split + kWorkBlock - 1) / kWorkBlock;
   blocks.resize(count); // grows with the contact list only
-  const auto n = static_cast<std::int64_t>(count);
-#pragma omp parallel for schedule(static) num_threads(thread_team(p.size()))
-  for (std::int64_t b = 0; b < n; ++b) {
-    const std::size_t begin = static_cast<std::size_t>(b) * kWorkBlock;
-    blocks[b] = stretch_work(p, c, begin, std::min(c.size, begin + kWorkBlock), dt);
+  const auto block_work = [&](std::size_t b) {
+    const std::size_t run_begin = b < first_run ? 0 : split,
+                      run_end = b < first_run ? split : c.size;
+    const std::size_t begin = run_begin + (b < first_run ? b : b - first_run) * kWorkBlock;
+    blocks[b] = stretch_work(p, c, begin, std::min(run_end, begin + kWorkBlock), dt);
+  };
+  const auto runs = static_cast<std::int64_t>(first_run), n = static_cast<std::int64_t>(count);
+#pragma omp parallel num_threads(thread_team(p.size()))
+  {
+#pragma omp for schedule(static) nowait
+    for (std::int64_t b = 0; b < runs; ++b) block_work(static_cast<std::size_t>(b));
+#pragma omp for schedule(static)
+    for (std::int64_t b = runs; b < n; ++b) block_work(static_cast<std::size_t>(b));
   }
   measure::ContactWorkSums total;
   for (std::size_t b = 0; b < count; ++b) total.add(blocks[b]);
@@ -473,8 +486,8 @@ void Simulation::account_energy() {
                                 nullptr,
                                 nullptr,
                                 nullptr};
-  e.add(contact_work(p, pair_slots, dt, work_blocks_));
-  e.add(contact_work(p, bond_slots, dt, work_blocks_));
+  e.add(contact_work(p, pair_slots, pairs.bonded_count, dt, work_blocks_));
+  e.add(contact_work(p, bond_slots, bonds.size(), dt, work_blocks_));
   for (int w = 0; w < kWallCount; ++w) {
     const contact::WallContacts& wc = wall_contacts[w];
     const double sign = kWallInwardSign[w];
