@@ -26,13 +26,14 @@ inline PairLoad particle_part_load(const PairKernelView& v, std::int64_t q) {
   if (c.apart()) return PairLoad{};
   const PairKinematics kin = pair_kinematics(v, c);
   const double fn = v.o_fn[q], fs = v.o_fs[q], moment = v.o_m[q];
-  return PairLoad{-fn * kin.nx + fs * kin.tx, -fn * kin.ny + fs * kin.ty,
+  return PairLoad{-fn * kin.nx + fs * kin.tx,
+                  -fn * kin.ny + fs * kin.ty,
                   {c.ri * fs + moment, c.rj * fs - moment}};
 }
 
-// Bonded pairs [begin, end) with the scalar particle law (no per-pair constants, or constants
-// made for other radii: pair_force) and the bond part. `bond_loads_written`: the vector loop has
-// already advanced the bond springs and left the bond part alone in the pair's load.
+// Bonded pair q with the scalar particle law (no per-pair constants, or constants made for other
+// radii: pair_force) and the bond part. `bond_loads_written`: the vector loop has already advanced
+// the bond's springs and left its bond part alone in the pair's load (0 + the bond part).
 template <bool Rolling, bool Damping, bool Energy>
 void bonded_pair_scalar(const PairKernelView& v, const BondLaneView& bv, std::int64_t q,
                         bool bond_loads_written) {
@@ -42,8 +43,8 @@ void bonded_pair_scalar(const PairKernelView& v, const BondLaneView& bv, std::in
     bond_part = o_load[q];
   } else {
     const PairCentres c = pair_centres(v, q);
-    bond_part = bond_lane<Damping, Energy>(bv, q, pair_kinematics(v, c), c.ri, c.rj, v.pw[c.i],
-                                           v.pw[c.j]);
+    bond_part =
+        bond_lane<Damping, Energy>(bv, q, pair_kinematics(v, c), c.ri, c.rj, v.pw[c.i], v.pw[c.j]);
   }
   pair_force<Rolling, Damping, true, Energy>(v, q);
   o_load[q] = sum_of_loads(o_load[q], bond_part);

@@ -1,6 +1,7 @@
 #include "contact/contact_store.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace mhdem::contact {
 
@@ -33,6 +34,9 @@ void ContactStore::rebuild(std::vector<std::int32_t> new_i, std::vector<std::int
                            std::size_t particle_count, const std::vector<std::int32_t>& bond_i,
                            const std::vector<std::int32_t>& bond_j) {
   const std::size_t nb = bond_i.size();
+  for (std::size_t b = 1; b < nb; ++b)
+    if (!pair_less(bond_i[b - 1], bond_j[b - 1], bond_i[b], bond_j[b]))
+      throw std::logic_error("ContactStore::rebuild: bonds not sorted by (i, j)");
   if (nb > 0) { // the bonded pairs, then the others in their order
     std::vector<std::int32_t> li(bond_i), lj(bond_j);
     li.reserve(nb + new_i.size());

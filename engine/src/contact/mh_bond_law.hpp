@@ -1,8 +1,10 @@
 #pragma once
 // The bond part of a bonded contact (physics.md §1.3–1.8): linear springs in parallel with the
 // particle part, a rate-, pressure- and temperature-dependent strength, and the failure order of
-// §1.6. The particle part (and its dashpots while the disks overlap) is the unbonded pair kernel;
-// this pass adds the bond springs, and the dashpots while the bonded disks are apart.
+// §1.6. The particle part (and its dashpots while the disks overlap) is the unbonded pair law;
+// the bond part (bond_lane) adds the bond springs, and the dashpots while the bonded disks are
+// apart. The engine evaluates both parts in one pass (bonded_pair_forces.hpp); bond_forces here
+// evaluates the bond part alone, as the reference of its tests.
 
 #include <algorithm>
 #include <array>
@@ -294,8 +296,8 @@ template <bool Damping, bool Energy>
   if constexpr (Damping) {
     // While the disks overlap, the particle kernel carries the dashpots of this contact.
     const bool apart = d >= ri + rj;
-    // Each sum as the single-pass kernel wrote it (x += a * b), then a select: the same
-    // contraction into an FMA as before, so the vectorised pass stays bitwise identical.
+    // Each sum as x + a * b, then a select: one contraction into an FMA in every loop that
+    // inlines this (the vector and scalar ones alike: BondedPairPass.*).
     const double fn_damped = f_normal + v.dashpot_normal[q] * approach_rate;
     const double fs_damped = f_shear - v.dashpot_shear[q] * slip_rate;
     const double m_damped = moment - v.dashpot_rolling[q] * rotation_rate;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -71,6 +72,8 @@ TEST(ContactStore, BondedPairsComeFirstInBondOrderThenTheOthersSorted) {
   EXPECT_EQ(c.find(4, 5), -1);
   EXPECT_EQ(c.slots_in_pair_order(), (std::vector<std::int32_t>{3, 0, 4, 5, 1, 2}));
   expect_particle_index(c, 7);
+  // The bonds' order is the bonded run's: bonds out of (i, j) order are a programming error.
+  EXPECT_THROW(c.rebuild({0}, {1}, 7, {3, 0}, {4, 2}), std::logic_error);
 }
 
 TEST(ContactStore, EveryPairKeepsItsHistoryWhenBondsBreakAndAtRebuilds) {
