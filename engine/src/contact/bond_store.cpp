@@ -64,23 +64,6 @@ void BondStore::derive() {
   ++version;
 }
 
-void BondStore::index(std::size_t particle_count) {
-  bonds_of_particle_offset.assign(particle_count + 1, 0);
-  for (std::size_t k = 0; k < i.size(); ++k) {
-    ++bonds_of_particle_offset[i[k] + 1];
-    ++bonds_of_particle_offset[j[k] + 1];
-  }
-  for (std::size_t p = 0; p < particle_count; ++p)
-    bonds_of_particle_offset[p + 1] += bonds_of_particle_offset[p];
-  bonds_of_particle.assign(2 * i.size(), 0);
-  std::vector<std::int32_t> fill(bonds_of_particle_offset.begin(),
-                                 bonds_of_particle_offset.end() - 1);
-  for (std::size_t k = 0; k < i.size(); ++k) {
-    bonds_of_particle[fill[i[k]]++] = static_cast<std::int32_t>(2 * k);
-    bonds_of_particle[fill[j[k]]++] = static_cast<std::int32_t>(2 * k + 1);
-  }
-}
-
 std::size_t BondStore::remove_broken() {
   // Columns that are sized only some of the time move with their bonds when they are: the energy
   // kernels' dashpot parts (only with `record: [energy]`; read after the removal by

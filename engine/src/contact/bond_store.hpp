@@ -71,10 +71,13 @@ public:
   std::vector<double> dashpot_normal, dashpot_shear, dashpot_rolling;
   // Spring state: normal displacement u_n^b (compression +), shear force, moment.
   std::vector<double> normal_displacement, shear_force, moment;
-  // Written by the force pass every step: the force of the bond part plus the dashpots the bond
-  // carries while the disks are apart; bond strain rates |u_n'|/t and |u_s'|/t [1/s].
+  // The bond part's force plus the dashpots the bond carries while the disks are apart: written
+  // only by the bond part's own pass (bond_forces, the tests' reference); the engine's pass adds
+  // it into the pair's load (ContactStore::load, bonded_pair_forces) instead.
   std::vector<PairLoad> load;
-  std::vector<double> normal_force; // bond part F_n^b, compression + [N]
+  // Written by the force pass every step: the bond part F_n^b (compression +) [N]; the bond
+  // strain rates |u_n'|/t and |u_s'|/t [1/s].
+  std::vector<double> normal_force;
   std::vector<double> normal_strain_rate, shear_strain_rate;
   // Set by the force pass in the step a bond breaks, intact otherwise: the pass writes only the
   // bonds that break, and remove_broken drops them (add and remove_broken keep the others intact).
@@ -83,9 +86,6 @@ public:
   std::vector<std::int32_t> needs_exact_check; // int32: the vectorised pass's lane width
   // Energy kernels only: the dashpot parts the bond pass adds while the disks are apart.
   std::vector<double> fn_damp, fs_damp, m_damp;
-
-  // Per particle, the bonds that touch it (CSR, entries bond*2 + side), as ContactStore.
-  std::vector<std::int32_t> bonds_of_particle_offset, bonds_of_particle;
 
   std::vector<BondBreakEvent> breaks; // the whole run, in (time, bond index) order
   std::int64_t activated = 0;         // bonds created by activation
@@ -102,8 +102,6 @@ public:
   // Recomputes inv_width from the stored columns and drops the dashpot columns (their disks are
   // not known here), e.g. after a restore.
   void derive();
-  // Rebuilds the per-particle index after bonds were added or removed.
-  void index(std::size_t particle_count);
   // Removes the bonds flagged in `broke` (keeping the order of the others); returns how many.
   std::size_t remove_broken();
   // Sorts the bonds by (i, j) (every column with them); bonds are added in any order.

@@ -59,8 +59,6 @@ void state(Archive& a, contact::BondStore& b) {
     a(*v);
   a(b.load);
   a(b.broke);
-  a(b.bonds_of_particle_offset);
-  a(b.bonds_of_particle);
   b.derive(); // after a read; a no-op in effect after a write
   a(b.breaks);
   a(b.activated);

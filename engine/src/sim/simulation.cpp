@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 #include <numeric>
+#include <stdexcept>
+#include <string>
 
 #include "contact/restitution.hpp"
 #include "core/cell_grid.hpp"
@@ -65,8 +67,6 @@ Simulation::Simulation(const Scene& scene, const InitialParticles& init)
   }
   particles = std::move(sorted);
   density_ = scene.particle.density; // rho_s of the inertial number (stage_runner.cpp)
-  // Only a scene with bonds gets the (empty) per-particle bond index the bonded gather reads.
-  if (scene.effects.bonds) bonds.index(particles.size());
   gravity_on_ = scene.effects.gravity;
   gravity_ = scene.gravity;
   bond_law_.mh = scene.mh;
@@ -189,6 +189,11 @@ void Simulation::compute_forces() {
                                              : nullptr,
                                          dt_};
   const bool with_bonds = pipeline_.bond_kernel != nullptr;
+  // The bonded pass reads bond q at pair slot q: a layout for another bond store would pair
+  // disks with other disks' bonds (a bug, not an input error).
+  if (with_bonds && pairs.bonded_count != bonds.size())
+    throw std::logic_error("Simulation: the pair list holds " + std::to_string(pairs.bonded_count) +
+                           " bonded pairs for " + std::to_string(bonds.size()) + " bonds");
   // After activation or a restore (radii, masses and the damping parameters are fixed in a run).
   if (with_bonds && !bonds.dashpots_prepared())
     contact::prepare_bond_dashpots(particles, bonds, params_);
@@ -259,7 +264,6 @@ void Simulation::handle_bond_breakage() {
     if (slot >= 0) pairs.history.bond_broken[static_cast<std::size_t>(slot)] = 1;
   }
   bonds.remove_broken();
-  bonds.index(particles.size());
   refresh_bond_water_pressure();
 }
 
@@ -276,7 +280,6 @@ void Simulation::add_bond(std::int32_t a, std::int32_t b, const contact::BondCon
 void Simulation::finish_adding_bonds() {
   bonds.activated = static_cast<std::int64_t>(bonds.size());
   bonds.sort_by_pair();
-  bonds.index(particles.size());
   refresh_bond_water_pressure();
   // Bonds start stress-free, so the current forces stay valid (a second force pass in the same
   // step would advance the incremental springs twice).

@@ -95,7 +95,6 @@ struct Scene {
       bonds.shear_force[q] = specs[k].shear_force;
       bonds.moment[q] = specs[k].moment;
     }
-    bonds.index(p.size());
     prepare_bond_dashpots(p, bonds, params);
     for (auto* v : {&bonds.fn_damp, &bonds.fs_damp, &bonds.m_damp}) v->resize(bonds.size());
     return bonds;
@@ -192,7 +191,6 @@ struct PairedScene {
       b.shear_force.back() = one.shear_force[0];
       b.moment.back() = one.moment[0];
     }
-    b.index(scene.p.size());
     prepare_bond_dashpots(scene.p, b, scene.params);
     for (auto* v : {&b.fn_damp, &b.fs_damp, &b.m_damp}) v->resize(b.size());
     return b;
@@ -273,7 +271,8 @@ template <bool Energy> void check_bonded_pairs(bool grid, Constants constants) {
       const auto q = static_cast<std::size_t>(pairs.find(s.pair_i[m], s.pair_j[m]));
       const auto r = static_cast<std::size_t>(pairs_alone.find(s.pair_i[m], s.pair_j[m]));
       expect_same_pair(pairs, q, pairs_alone, r);
-      stale += constants == Constants::stale &&
+      // counted in the bonded run only: the claim below is about the bonded pass's scalar path
+      stale += constants == Constants::stale && q < pairs.bonded_count &&
                pairs.needs_scalar_pass[q] == ContactStore::kStaleConstants;
       PairLoad expected = pairs_alone.load[r];
       if (q < pairs.bonded_count) {

@@ -45,7 +45,6 @@ struct BondedPair {
     const material::BondStiffness s =
         material::bond_stiffness(g, material::young_modulus(kSigmaW, law.mh), 1.0);
     bonds.add(0, 1, bond_constants(g, s, RollingLengthFactor::bond_width));
-    bonds.index(2);
   }
 
   // Disk 1 moves away from disk 0 at `opening` along the current normal n and at `sliding` along

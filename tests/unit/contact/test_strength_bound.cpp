@@ -79,7 +79,6 @@ struct Bonds {
                 bond_constants(g, st, RollingLengthFactor::bond_width));
       pressure.push_back(kSigmaW * (0.5 + uniform()));
     }
-    bonds.index(p.size());
     prepare_bond_dashpots(p, bonds, params);
     p.vx = vx;
     p.vy = vy;
@@ -100,7 +99,6 @@ struct Bonds {
       if (bonds.broke[q] == BondBreak::intact) kept.push_back(pressure[q]);
     if (grid) pressure = kept;
     bonds.remove_broken();
-    bonds.index(p.size());
   }
 };
 

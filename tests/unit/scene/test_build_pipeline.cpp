@@ -113,7 +113,6 @@ TEST(DeclaredEffects, NoBondStateWithoutTheBondsEffect) {
   expect_unallocated(b.broke, "broke");
   expect_unallocated(b.needs_exact_check, "needs_exact_check");
   expect_unallocated(b.breaks, "breaks");
-  expect_unallocated(b.bonds_of_particle, "bonds_of_particle");
   EXPECT_EQ(sim.pipeline().bond_kernel, nullptr);
 }
 
