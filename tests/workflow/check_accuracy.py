@@ -101,9 +101,17 @@ def check_dashpot_share(acc, by):
     least r / 2 (the quasi-static viscous work grows by r; the other mechanisms, rate-independent
     to first order, may grow too: they change by a few tens of % along the knob) and at most r^2
     (the ringing after each reversal: its kinetic energy, dissipated in the dashpots, grows with
-    the square of the wall speed)."""
-    points = sorted((float(v), number(by[("time_scale", str(v))], "dashpot_share"))
-                    for v in acc["knobs"]["time_scale"])
+    the square of the wall speed). A point whose sample failed before completing a cycle (no E_d:
+    the paper sample at time_scale 3162 and 10000, docs/accuracy.md) has no cycle to take a share
+    of: it is left out, said so, and the points on either side are compared."""
+    points = []
+    for v in sorted(acc["knobs"]["time_scale"], key=float):
+        row = by[("time_scale", str(v))]
+        if math.isfinite(number(row, "E_d")):
+            points.append((float(v), number(row, "dashpot_share")))
+        else:
+            print(f"dashpot_share  time_scale {float(v):g}: no complete cycle (the sample failed): left out")
+    assert len(points) >= 2, "dashpot_share: fewer than two time_scale points with a complete cycle"
     for (lo, share_lo), (hi, share_hi) in zip(points, points[1:]):
         r, growth = hi / lo, share_hi / share_lo
         ok = math.isfinite(growth) and r / 2 <= growth <= r * r
