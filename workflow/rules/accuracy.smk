@@ -46,6 +46,11 @@ rule accuracy_specimen:
         profile=PROFILE_FILE,
         settings=RUN_SETTINGS,
     threads: THREADS
+    # Right after the profile's specimen (priority 50, specimen.smk), beside the runs that need
+    # it: the 12 000-disk specimen is the sweep's longest job (19 min on one core, paper
+    # profile), started last it would run alone at the end. Before: it started first, alone,
+    # while the 2-thread specimen that every other run needs waited (docs/accuracy.md).
+    priority: 10
     resources:
         mem_mb=SET["resources"]["mem_mb"],
         runtime=SET["resources"]["runtime_min"],

@@ -22,6 +22,10 @@ rule specimen:
     # so its threads spin at the barriers rather than sleep (passive waits cost more than the
     # work at these sizes, docs/performance.md).
     threads: SPECIMEN_THREADS
+    # Before any other ready job (the accuracy sweep's specimens are ready at the start too): the
+    # scheduler maximises the sum of the started jobs' priorities, and every run but those waits
+    # for this one. 50 outweighs two of them (accuracy.smk).
+    priority: 50
     resources:
         mem_mb=SET["resources"]["mem_mb"],
         runtime=SET["resources"]["runtime_min"],
