@@ -22,6 +22,7 @@
 #include <omp.h>
 
 #include "contact/pair_forces.hpp"
+#include "sim/scene_contact_parameters.hpp"
 
 namespace {
 
@@ -33,6 +34,15 @@ struct Lattice {
   ContactStore pairs;
   ContactParameters law;
 };
+
+// The materials and effects of bench/scenes/dense.yaml (the scene defaults' sand, rolling
+// resistance and dashpots), whose pass this bench times.
+mhdem::Scene dense_scene_law() {
+  mhdem::Scene s;
+  s.effects.rolling_resistance = true;
+  s.effects.viscous_damping = true;
+  return s;
+}
 
 // nx x ny disks of radius 1 mm +- 5 % at a 2 mm pitch, jittered by 0.05 mm: each overlaps about
 // half of its right, upper and diagonal neighbours; small random velocities and spins. Its pairs
@@ -51,7 +61,7 @@ Lattice make_lattice(int nx, int ny, int copies) {
     p.vx[a] = 0.01 * u(rng);
     p.vy[a] = 0.01 * u(rng);
     p.omega[a] = 10.0 * u(rng);
-    p.set_mass_properties(a, 2650.0, 1.0);
+    p.set_mass_properties(a, mhdem::ParticleMaterial{}.density, 1.0);
   }
   std::vector<std::int32_t> is, js;
   for (int copy = 0; copy < copies; ++copy)
@@ -66,14 +76,8 @@ Lattice make_lattice(int nx, int ny, int copies) {
       if (x + 1 < nx && y + 1 < ny) add(a + nx + 1);
     }
   l.pairs.rebuild(is, js, p.size());
-  ContactParameters& k = l.law; // the sand's law (bench/scenes/dense.yaml)
-  k.kn = 6e8;
-  k.kun = 6e8 / 0.95;
-  k.ks = 4e8;
-  k.friction = 0.5;
-  k.rolling_beta = 0.5;
-  k.damping_ratio = 0.2;
-  prepare_pair_constants(p, l.pairs, k);
+  l.law = mhdem::scene_contact_parameters(dense_scene_law());
+  prepare_pair_constants(p, l.pairs, l.law);
   return l;
 }
 

@@ -14,6 +14,7 @@ add_library(mhdem_core STATIC
   src/contact/restitution.cpp
   src/scene/step_pipeline.cpp
   src/sim/simulation.cpp
+  src/sim/scene_contact_parameters.cpp
   src/sim/progress.cpp
   src/sim/pore_fluid_coupling.cpp
   src/sim/stage_runner.cpp

@@ -7,32 +7,12 @@
 #include <stdexcept>
 #include <string>
 
-#include "contact/restitution.hpp"
 #include "core/cell_grid.hpp"
 #include "core/thread_team.hpp"
 #include "core/timestep.hpp"
+#include "sim/scene_contact_parameters.hpp"
 
 namespace mhdem {
-
-namespace {
-
-contact::ContactParameters resolve_parameters(const Scene& s) {
-  contact::ContactParameters k;
-  k.kn = s.particle.kn;
-  k.kun = s.particle.kn / s.particle.kn_over_kun;
-  k.ks = s.particle.ks;
-  k.friction = s.particle.friction;
-  k.rolling_beta = s.particle.rolling_beta;
-  k.damping_ratio =
-      s.effects.viscous_damping ? contact::damping_ratio(s.damping, s.particle.kn_over_kun) : 0.0;
-  k.wall_kn = s.wall.kn;
-  k.wall_ks = s.wall.ks;
-  k.wall_friction = s.wall.friction;
-  k.bond_friction = s.mh.friction;
-  return k;
-}
-
-} // namespace
 
 Simulation::Simulation(const Scene& scene, const InitialParticles& init)
     : walls(Walls::from_box(scene.box))
@@ -40,7 +20,7 @@ Simulation::Simulation(const Scene& scene, const InitialParticles& init)
     , safety_(scene.time_step.safety)
     , automatic_(scene.time_step.automatic)
     , rolling_(scene.effects.rolling_resistance)
-    , params_(resolve_parameters(scene))
+    , params_(scene_contact_parameters(scene))
     , water_pressure_(scene.fluid.pressure)
     , pipeline_(scene::build_pipeline(scene.effects, scene.outputs.record.energy)) {
   const std::size_t n = init.size();
