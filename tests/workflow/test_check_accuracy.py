@@ -2,7 +2,8 @@
 """The accuracy sweep's trend check on synthetic tables (tests/workflow/check_accuracy.py): it
 must catch a deviation that shrinks by more than the chaos floor, pass one that shrinks within
 it, take the floor as the range over the base and every floor run, and refuse a table that lacks
-a floor run. Runs without the workflow (plain rows, as csv.DictReader gives them)."""
+a floor run; the dashpot-share check must leave out a time_scale point with no complete cycle
+(E_d not finite), compare the points on either side, and refuse fewer than two. Runs without the workflow (plain rows, as csv.DictReader gives them)."""
 import os
 import sys
 
@@ -52,6 +53,19 @@ def trend_fails(rows):
     return None
 
 
+def dashpot_fails(shares):
+    """check_dashpot_share on time_scale 300, 1000, 3000 with these shares; None for a point
+    whose sample failed in cycle 1 (E_d nan, as accuracy_cost.py writes it)."""
+    by = {("time_scale", str(v)): {"E_d": "nan" if s is None else "1000.0",
+                                   "dashpot_share": "nan" if s is None else str(s)}
+          for v, s in zip(ACC["knobs"]["time_scale"], shares)}
+    try:
+        ca.check_dashpot_share(ACC, by)
+    except AssertionError as e:
+        return str(e)
+    return None
+
+
 def main():
     floor = ca.chaos_floor(ACC, table([1000.0, 1003.0, 1006.0]), "E_d")
     # the range over base 1000 and floors 1000.5, 999.5, 1000.2, not one floor run's |f - base|
@@ -71,6 +85,17 @@ def main():
         pass
     else:
         raise AssertionError("a table without the 3e-3 floor run was accepted")
+    # dashpot share: rate x3.33 a step, so each step must grow it by x1.67 to x11.1
+    assert dashpot_fails([0.01, 0.033, 0.11]) is None
+    assert "1000 -> 3000" in (dashpot_fails([0.01, 0.033, 0.04]) or ""), "x1.2 for x3 in rate passed"
+    # 3000 failed in cycle 1: left out, 300 -> 1000 still checked (and still able to fail)
+    assert dashpot_fails([0.01, 0.033, None]) is None
+    assert "300 -> 1000" in (dashpot_fails([0.01, 0.012, None]) or ""), "x1.2 passed beside a gap"
+    # 1000 failed: 300 -> 3000 compared across the gap (rate x10: x5 to x100); x2 must fail
+    assert dashpot_fails([0.01, None, 0.2]) is None
+    assert "300 -> 3000" in (dashpot_fails([0.01, None, 0.02]) or ""), "x2 for x10 passed"
+    # one point with a complete cycle leaves nothing to compare: refused, not passed
+    assert "fewer than two" in (dashpot_fails([0.01, None, None]) or ""), "one point passed"
     print("check_accuracy trend check on synthetic tables: ok")
 
 
