@@ -44,6 +44,7 @@ add_library(mhdem_core STATIC
   src/material/seawater_eos.cpp
   src/fluid/drag_law.cpp
   src/fluid/disk_rectangle_area.cpp
+  src/fluid/band_ldlt.cpp
   src/fluid/grid_solver.cpp
   src/fluid/lumped_undrained.cpp
   src/fluid/boundary_pressure.cpp

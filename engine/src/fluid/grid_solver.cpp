@@ -77,12 +77,11 @@ GridSolver::GridSolver(const GridFluidParameters& parameters, const material::Se
                   &particle_vy_, &diameter_sum_, &particle_count_, &mean_diameter_, &beta_,
                   &grad_px_, &grad_py_, &newton_pressure_, &residual_, &compressibility_})
     v->assign(cells, 0.0);
-  rhs_.resize(static_cast<Eigen::Index>(cells));
-  delta_.resize(static_cast<Eigen::Index>(cells));
+  correction_.assign(cells, 0.0);
 
   set_geometry(box);
   build_faces();
-  build_matrix_pattern();
+  number_cells_for_the_band();
   compute_porosity(particles);
   compute_cell_particle_means(particles);
   for (std::size_t f = 0; f < faces_.size(); ++f)
@@ -108,16 +107,6 @@ void GridSolver::set_hydrostatic(double centre_pressure) {
       density_[c] = eos_.density(pressure_[c]);
       mass_[c] = porosity_[c] * volume * density_[c];
     }
-}
-
-GridSolver::PressureSystem::PressureSystem(const PressureSystem& other)
-    : matrix(other.matrix) {
-  if (matrix.nonZeros() > 0) solver->analyzePattern(matrix);
-}
-
-GridSolver::PressureSystem& GridSolver::PressureSystem::operator=(const PressureSystem& other) {
-  if (this != &other) *this = PressureSystem(other);
-  return *this;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -160,31 +149,15 @@ void GridSolver::build_faces() {
   coef_.assign(faces_.size(), FaceCoefficients{});
 }
 
-void GridSolver::build_matrix_pattern() {
-  const int cells = nx_ * ny_;
-  std::vector<Eigen::Triplet<double>> entries;
-  for (int c = 0; c < cells; ++c) entries.emplace_back(c, c, 1.0);
-  for (const Face& face : faces_)
-    if (face.lo >= 0 && face.hi >= 0) {
-      entries.emplace_back(face.lo, face.hi, 1.0);
-      entries.emplace_back(face.hi, face.lo, 1.0);
-    }
-  Eigen::SparseMatrix<double>& matrix = system_.matrix;
-  matrix.resize(cells, cells);
-  matrix.setFromTriplets(entries.begin(), entries.end());
-  matrix.makeCompressed();
-  const double* base = matrix.valuePtr();
-  diagonal_slot_.resize(cells);
-  for (int c = 0; c < cells; ++c)
-    diagonal_slot_[c] = static_cast<int>(&matrix.coeffRef(c, c) - base);
-  face_slots_.assign(faces_.size(), {-1, -1});
-  for (std::size_t f = 0; f < faces_.size(); ++f) {
-    const Face& face = faces_[f];
-    if (face.lo < 0 || face.hi < 0) continue;
-    face_slots_[f] = {static_cast<int>(&matrix.coeffRef(face.lo, face.hi) - base),
-                      static_cast<int>(&matrix.coeffRef(face.hi, face.lo) - base)};
-  }
-  system_.solver->analyzePattern(matrix);
+// Row-major cells (ix fastest) have their vertical neighbours nx rows away; numbered along the
+// shorter side the band's half-width is min(nx, ny): half the fill and a quarter of the
+// factorization's work of the other numbering on a 30 x 60 grid.
+void GridSolver::number_cells_for_the_band() {
+  band_index_.resize(static_cast<std::size_t>(nx_) * ny_);
+  for (int iy = 0; iy < ny_; ++iy)
+    for (int ix = 0; ix < nx_; ++ix)
+      band_index_[cell_index(ix, iy)] = nx_ <= ny_ ? iy * nx_ + ix : ix * ny_ + iy;
+  jacobian_ = BandLdlt(nx_ * ny_, std::min(nx_, ny_));
 }
 
 int GridSolver::cell_of(double x, double y) const {
@@ -413,12 +386,11 @@ void GridSolver::solve_pressure(double dt) {
     // MPa: after a small correction the old factorization converges as fast as a new one.
     if (iteration == 1 || largest_correction > kRefactorizeAbove * largest_modulus)
       assemble_and_factorize(dt);
-    for (std::size_t c = 0; c < mass_.size(); ++c)
-      rhs_[static_cast<Eigen::Index>(c)] = -residual_[c];
-    delta_ = system_.solver->solve(rhs_);
+    for (std::size_t c = 0; c < mass_.size(); ++c) correction_[band_index_[c]] = -residual_[c];
+    jacobian_.solve(correction_);
     largest_correction = 0.0;
     for (std::size_t c = 0; c < mass_.size(); ++c) {
-      const double d = delta_[static_cast<Eigen::Index>(c)];
+      const double d = correction_[band_index_[c]];
       newton_pressure_[c] += d;
       largest_correction = std::max(largest_correction, std::abs(d));
     }
@@ -428,23 +400,26 @@ void GridSolver::solve_pressure(double dt) {
 }
 
 void GridSolver::assemble_and_factorize(double dt) {
-  double* values = system_.matrix.valuePtr();
-  std::fill(values, values + system_.matrix.nonZeros(), 0.0);
-  for (std::size_t c = 0; c < mass_.size(); ++c) values[diagonal_slot_[c]] = compressibility_[c];
+  jacobian_.set_zero();
+  for (std::size_t c = 0; c < mass_.size(); ++c) {
+    const int row = band_index_[c];
+    jacobian_.lower(row, row) = compressibility_[c];
+  }
   for (std::size_t f = 0; f < faces_.size(); ++f) {
     const Face& face = faces_[f];
     if (!face.active) continue;
     const double coupling = dt * coef_[f].t;
-    if (face.lo >= 0) values[diagonal_slot_[face.lo]] += coupling;
-    if (face.hi >= 0) values[diagonal_slot_[face.hi]] += coupling;
-    if (face_slots_[f][0] >= 0) {
-      values[face_slots_[f][0]] = -coupling;
-      values[face_slots_[f][1]] = -coupling;
-    }
+    const int lo = face.lo >= 0 ? band_index_[face.lo] : -1;
+    const int hi = face.hi >= 0 ? band_index_[face.hi] : -1;
+    if (lo >= 0) jacobian_.lower(lo, lo) += coupling;
+    if (hi >= 0) jacobian_.lower(hi, hi) += coupling;
+    if (lo >= 0 && hi >= 0) jacobian_.lower(std::max(lo, hi), std::min(lo, hi)) = -coupling;
   }
-  system_.solver->factorize(system_.matrix);
-  if (system_.solver->info() != Eigen::Success)
+  try {
+    jacobian_.factorize();
+  } catch (const std::runtime_error&) {
     throw std::runtime_error("GridSolver: the pressure system could not be factorized");
+  }
 }
 
 // Final fluxes of the converged pressure: each face moves dt F from one cell to the other, so the

@@ -4,14 +4,13 @@
 // pressure implicit in time (no acoustic CFL limit). The scheme and its stability argument are in
 // docs/model.md, "Pore fluid, gridded mode".
 
-#include <Eigen/SparseCholesky>
-#include <Eigen/SparseCore>
 #include <array>
 #include <cstdint>
 #include <memory>
 #include <span>
 #include <vector>
 
+#include "fluid/band_ldlt.hpp"
 #include "fluid/disk_rectangle_area.hpp"
 #include "material/seawater_eos.hpp"
 #include "mhdem/fluid_parameters.hpp"
@@ -103,7 +102,7 @@ private:
 
   void set_geometry(const GridBox& box);
   void build_faces();
-  void build_matrix_pattern();
+  void number_cells_for_the_band();
   // compute_porosity's work: the circle's values at the edges of the cells under one disk.
   struct EdgeScratch {
     std::vector<DiskColumnEdge> columns;
@@ -159,25 +158,13 @@ private:
   std::vector<double> velocity_; // U on each face, along its axis
   std::vector<FaceCoefficients> coef_;
 
-  // Jacobian of the cell mass balance in p (5-point, symmetric positive definite) and its
-  // factorization. Eigen's solvers cannot be copied or moved; this holder makes GridSolver both
-  // (a copy re-analyses the pattern; every step factorizes before it solves).
-  struct PressureSystem {
-    using Solver = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>;
-    Eigen::SparseMatrix<double> matrix;
-    std::unique_ptr<Solver> solver = std::make_unique<Solver>();
-    PressureSystem() = default;
-    PressureSystem(const PressureSystem& other);
-    PressureSystem& operator=(const PressureSystem& other);
-    PressureSystem(PressureSystem&&) noexcept = default;
-    PressureSystem& operator=(PressureSystem&&) noexcept = default;
-    ~PressureSystem() = default;
-  };
-  PressureSystem system_;
-  // The pattern is built once; values are refilled through these offsets into valuePtr().
-  std::vector<int> diagonal_slot_;
-  std::vector<std::array<int, 2>> face_slots_; // (lo, hi) and (hi, lo) of each interior face
-  Eigen::VectorXd rhs_, delta_;
+  // Jacobian of the cell mass balance in p (5-point, symmetric positive definite) and, after
+  // factorize, its factors; refilled and factorized at the first Newton iteration of every
+  // advance. Cells are numbered along the grid's shorter side (band_index_), which makes it a
+  // band of half-width min(nx, ny).
+  BandLdlt jacobian_;
+  std::vector<int> band_index_;    // cell -> row of the band matrix
+  std::vector<double> correction_; // Newton's right-hand side and correction, in band rows
 };
 
 } // namespace mhdem::fluid

@@ -222,8 +222,8 @@ void CheckpointAccess::io(Archive& a, fluid::GridSolver& g) {
     a(*v);
   a(g.faces_);
   a(g.coef_);
-  // The pressure matrix is refactorized at the first Newton iteration of every advance, and
-  // rhs_/delta_ are overwritten before use: neither carries state between steps.
+  // The pressure Jacobian is refilled and factorized at the first Newton iteration of every
+  // advance, and correction_ is overwritten before use: neither carries state between steps.
 }
 
 void CheckpointAccess::io(Archive& a, fluid::LumpedUndrained& l) {
