@@ -22,7 +22,7 @@ void BandLdlt::set_zero() {
 // Right-looking by columns: column j's multipliers l = a_.j / d_j update each later column of
 // the band, a_{p,q} -= l_q a_{p,j}: for column q = j + k a contiguous run of rows in both. Two
 // columns at a time (j, then j + 1 once j has updated it): each later column is loaded and
-// stored once for both, which halves the memory traffic that bounds these short loops (2.4x
+// stored once for both, which halves the loads and stores that bound these short loops (1.2x
 // faster than one at a time on the 30 x 60 grid). The band's rows beyond the matrix (padding
 // columns past n) hold zeros, so every loop runs over the whole band width without a bound
 // check; zeros times finite multipliers keep them zero.

@@ -3,7 +3,7 @@
 // Jacobian, a 5-point stencil whose cells numbered along the grid's shorter side give a band of
 // half-width min(nx, ny). Dense within the band (every entry fills there anyway), stored by
 // columns so that the factorization's updates and the forward solve are contiguous
-// multiply-adds, which vectorize: 2.4 times faster than a general sparse factorization on
+// multiply-adds, which vectorize: 2-2.7 times faster than a general sparse factorization on
 // the 30 x 60 grid (docs/performance.md, round 15). Serial, with a fixed order of operations:
 // the same factors and solutions on every run.
 

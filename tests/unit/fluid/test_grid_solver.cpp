@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -99,25 +100,30 @@ TEST(GridSolver, CompressedClosedBoxConservesMassAndFollowsTheEos) {
   EXPECT_NEAR(rise, eos.bulk_modulus(kP0) * (v0 - fluid_volume) / fluid_volume, 5e-3 * rise);
 }
 
-// (b) 1D consolidation of the pore fluid in a rigid skeleton: a 1 x 30 column drained at the top,
-// impermeable at the bottom, starting at p0 + u0.
-TEST(GridSolver, PressureDiffusionFollowsTerzaghi) {
+// 1D consolidation of the pore fluid in a rigid skeleton: an nx x ny box of `length` cells along
+// the drained axis (y: drained at the top; x: drained at the right), impermeable elsewhere,
+// starting at p0 + u0. The degree of consolidation U = 1 - (p_mean - p0)/u0 at each T_v.
+constexpr std::array<double, 4> kTerzaghiTimes = {0.05, 0.2, 0.5, 1.0};
+
+std::vector<double> consolidation_degrees(int length, int width, bool along_x) {
   const material::SeawaterEos eos;
   GridFluidParameters params;
-  params.nx = 1;
-  params.ny = 30;
-  params.sides = {SideCondition::no_flow, SideCondition::no_flow, SideCondition::no_flow,
-                  SideCondition::drained};
+  params.nx = along_x ? length : width;
+  params.ny = along_x ? width : length;
+  params.sides = {SideCondition::no_flow, along_x ? SideCondition::drained : SideCondition::no_flow,
+                  SideCondition::no_flow,
+                  along_x ? SideCondition::no_flow : SideCondition::drained};
   params.drained_pressure = kP0;
   // A viscous fluid makes the fluid inertia (relaxation time n rho/beta) 2e-5 of the
   // consolidation time and keeps Re ~ 1e-6, so the rigid-skeleton diffusion equation
   // dp/dt = c_v d2p/dz2 is the exact continuum model (physics.md §6.8 (b)).
   params.viscosity = 1000.0;
-  const double height = 30 * kCell, n2 = 0.3, u0 = 1e5;
+  const double drained_length = length * kCell, n2 = 0.3, u0 = 1e5;
   const double radius = std::sqrt((1 - n2) / kPi) * kCell; // inside its cell: n = 0.3 everywhere
-  const Disks disks = lattice(1, 30, kCell, [&](int, int) { return radius; });
-  GridSolver solver(params, eos, 1.0, still_box(kCell, height), disks.view(), kP0 + u0);
-  for (double n : solver.cell_porosity()) ASSERT_NEAR(n, n2, 1e-13);
+  const Disks disks = lattice(params.nx, params.ny, kCell, [&](int, int) { return radius; });
+  const GridBox box = still_box(params.nx * kCell, params.ny * kCell);
+  GridSolver solver(params, eos, 1.0, box, disks.view(), kP0 + u0);
+  for (double n : solver.cell_porosity()) EXPECT_NEAR(n, n2, 1e-13);
   // The solver's own coefficients: beta from Ergun at the equivalent-3D porosity and zero slip,
   // as a mixture coefficient (mixture_drag_coefficient), k = mu n^2/beta with the raw porosity of
   // the mass balance, c_v = k K_f/(mu n) = n K_f/beta.
@@ -126,18 +132,42 @@ TEST(GridSolver, PressureDiffusionFollowsTerzaghi) {
       interphase_coefficient(n3, eos.density(kP0), params.viscosity, 2 * radius, 0.0), n3, n2);
   const double k = params.viscosity * n2 * n2 / beta;
   const double cv = k * eos.bulk_modulus(kP0 + 0.5 * u0) / (params.viscosity * n2);
-  const double dtv = 1e-4, dt = dtv * height * height / cv;
+  const double dtv = 1e-4, dt = dtv * drained_length * drained_length / cv;
+  std::vector<double> degrees;
   int step = 0;
-  for (double tv : {0.05, 0.2, 0.5, 1.0}) {
+  for (double tv : kTerzaghiTimes) {
     const int target = static_cast<int>(std::lround(tv / dtv));
-    for (; step < target; ++step) solver.advance(dt, still_box(kCell, height), disks.view());
-    const double measured = 1.0 - (solver.mean_pressure() - kP0) / u0;
-    const double exact = cases::terzaghi_degree(tv); // one face drained
+    for (; step < target; ++step) solver.advance(dt, box, disks.view());
+    degrees.push_back(1.0 - (solver.mean_pressure() - kP0) / u0);
+  }
+  return degrees;
+}
+
+// (b) A 1 x 30 column consolidates as Terzaghi's series says.
+TEST(GridSolver, PressureDiffusionFollowsTerzaghi) {
+  const std::vector<double> measured = consolidation_degrees(30, 1, false);
+  for (std::size_t k = 0; k < kTerzaghiTimes.size(); ++k) {
+    const double tv = kTerzaghiTimes[k], exact = cases::terzaghi_degree(tv); // one face drained
     // 3 %: 30 cells and backward Euler at dT_v = 1e-4 (measured errors are far smaller, see the
     // printed values; the tolerance is the acceptance of the team).
-    EXPECT_NEAR(measured, exact, 0.03 * exact) << "T_v = " << tv;
-    std::printf("Terzaghi T_v = %.2f: U = %.5f, exact %.5f (%.2e relative)\n", tv, measured, exact,
-                measured / exact - 1);
+    EXPECT_NEAR(measured[k], exact, 0.03 * exact) << "T_v = " << tv;
+    std::printf("Terzaghi T_v = %.2f: U = %.5f, exact %.5f (%.2e relative)\n", tv, measured[k],
+                exact, measured[k] / exact - 1);
+  }
+}
+
+// The pressure Jacobian is factorized as a band along the grid's shorter side (cells renumbered
+// when nx > ny): the same consolidation along x on a 30 x 3 grid and along y on a 3 x 30 grid
+// is one problem turned by 90 degrees, and must give the same degrees of consolidation. 1e-10:
+// the two orders of operations differ in rounding only (~1e-13 seen); a wrong renumbering or
+// band solve gives an O(1) difference.
+TEST(GridSolver, ConsolidationIsTheSameAlongEitherAxis) {
+  const std::vector<double> along_y = consolidation_degrees(30, 3, false);
+  const std::vector<double> along_x = consolidation_degrees(30, 3, true);
+  for (std::size_t k = 0; k < kTerzaghiTimes.size(); ++k) {
+    EXPECT_NEAR(along_x[k], along_y[k], 1e-10 * along_y[k]) << "T_v = " << kTerzaghiTimes[k];
+    EXPECT_NEAR(along_y[k], cases::terzaghi_degree(kTerzaghiTimes[k]),
+                0.03 * cases::terzaghi_degree(kTerzaghiTimes[k])); // as the 1 x 30 column
   }
 }
 
