@@ -27,7 +27,8 @@ public:
   double& lower(int row, int column) { return band_[slot(row, column)]; }
   double lower(int row, int column) const { return band_[slot(row, column)]; }
 
-  // Overwrites the stored triangle with the factors (unit lower L below the diagonal, D on it).
+  // Overwrites the stored triangle with the factors (unit lower L below the diagonal, D on it;
+  // the multipliers are the entries times 1 / D, within an ulp of the quotients).
   // Throws std::runtime_error if a pivot is not positive (the matrix is not positive definite).
   void factorize();
   bool factorized() const { return factorized_; }
@@ -42,8 +43,9 @@ private:
   }
 
   int n_ = 0, b_ = 0;
-  std::size_t stride_ = 1;   // entries per stored column: b + 1
-  std::vector<double> band_; // column j: rows j .. j + b (zero beyond row n - 1)
+  std::size_t stride_ = 1;            // entries per stored column: b + 1
+  std::vector<double> band_;          // column j: rows j .. j + b (zero beyond row n - 1)
+  std::vector<double> inverse_pivot_; // 1 / D_jj
   bool factorized_ = false;
 };
 
