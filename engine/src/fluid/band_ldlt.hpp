@@ -3,7 +3,7 @@
 // Jacobian, a 5-point stencil whose cells numbered along the grid's shorter side give a band of
 // half-width min(nx, ny). Dense within the band (every entry fills there anyway), stored by
 // columns so that the factorization's updates and the forward solve are contiguous
-// multiply-adds, which vectorize: 2-2.7 times faster than a general sparse factorization on
+// multiply-adds, which vectorize: 2.4-2.9 times faster than Eigen's sparse SimplicialLDLT on
 // the 30 x 60 grid (docs/performance.md, round 15). Serial, with a fixed order of operations:
 // the same factors and solutions on every run.
 
@@ -22,8 +22,9 @@ public:
   int size() const { return n_; }
   int half_width() const { return b_; }
   void set_zero();
-  // The entry (row, column) of the lower triangle, column <= row <= column + half_width: set
-  // once per symmetric pair (the upper triangle is implied).
+  // The entry (row, column) of the lower triangle, column <= row <= min(column + half_width,
+  // n - 1): set once per symmetric pair (the upper triangle is implied). Rows past the matrix
+  // are padding that must stay zero.
   double& lower(int row, int column) { return band_[slot(row, column)]; }
   double lower(int row, int column) const { return band_[slot(row, column)]; }
 
