@@ -19,14 +19,11 @@ public:
   // An n x n matrix whose entries (i, j) are zero for |i - j| > half_width; all zero at first.
   BandLdlt(int n, int half_width);
 
-  int size() const { return n_; }
-  int half_width() const { return b_; }
   void set_zero();
   // The entry (row, column) of the lower triangle, column <= row <= min(column + half_width,
   // n - 1): set once per symmetric pair (the upper triangle is implied). Rows past the matrix
   // are padding that must stay zero.
   double& lower(int row, int column) { return band_[slot(row, column)]; }
-  double lower(int row, int column) const { return band_[slot(row, column)]; }
 
   // Overwrites the stored triangle with the factors (unit lower L below the diagonal, D on it;
   // the multipliers are the entries times 1 / D, within an ulp of the quotients).

@@ -159,13 +159,15 @@ TEST(GridSolver, PressureDiffusionFollowsTerzaghi) {
 // The pressure Jacobian is factorized as a band along the grid's shorter side (cells renumbered
 // when nx > ny): the same consolidation along x on a 30 x 3 grid and along y on a 3 x 30 grid
 // is one problem turned by 90 degrees, and must give the same degrees of consolidation. 1e-10:
-// the two orders of operations differ in rounding only (~1e-13 seen); a wrong renumbering or
-// band solve gives an O(1) difference.
+// the two orders of operations differ in rounding only (7e-14 seen, printed); a wrong renumbering
+// of the cells fails it (checked by mutation).
 TEST(GridSolver, ConsolidationIsTheSameAlongEitherAxis) {
   const std::vector<double> along_y = consolidation_degrees(30, 3, false);
   const std::vector<double> along_x = consolidation_degrees(30, 3, true);
   for (std::size_t k = 0; k < kTerzaghiTimes.size(); ++k) {
     EXPECT_NEAR(along_x[k], along_y[k], 1e-10 * along_y[k]) << "T_v = " << kTerzaghiTimes[k];
+    std::printf("T_v = %.2f: along x %.15f, along y %.15f (%.1e relative)\n", kTerzaghiTimes[k],
+                along_x[k], along_y[k], along_x[k] / along_y[k] - 1);
     EXPECT_NEAR(along_y[k], cases::terzaghi_degree(kTerzaghiTimes[k]),
                 0.03 * cases::terzaghi_degree(kTerzaghiTimes[k])); // as the 1 x 30 column
   }
