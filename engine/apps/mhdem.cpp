@@ -78,12 +78,13 @@ Prints what a result file holds: provenance, series, snapshots and summary value
 
 constexpr const char* kBenchHelp =
     R"(usage: mhdem bench SCENE [--steps N] [--name NAME] [--threads N] [--set key.path=value]...
-                   [--min-disks-per-thread D]
+                   [--min-disks-per-thread D] [--timings]
 
 Prepares SCENE, runs its leading activate_bonds stages (untimed), applies the next stage's wall
 motion and drainage and runs N steps (default 2000) without output, then prints one line:
   name=NAME threads=N particles=P particle_steps_per_s=R wall_s=S peak_rss_mb=M
---min-disks-per-thread D as for 'mhdem run'.
+--min-disks-per-thread D as for 'mhdem run'; --timings then prints the time of each part of the
+step, as 'mhdem run --timings' does.
 )";
 
 struct Options {
@@ -188,20 +189,27 @@ double process_cpu_seconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-// The --timings table on stdout and as /summary@timing_<part>_s (+ timing_total_s, the sum).
-void report_timings(const mhdem::StepTimings& t, double wall, mhdem::io::Hdf5Writer& writer) {
+// The --timings table on stdout.
+void print_timings(const mhdem::StepTimings& t, double wall) {
   const auto steps = static_cast<long long>(t.steps()); // this process's (a resume: since then)
   std::printf("timings: %lld steps, %.3f s wall, %.3g s per step\n", steps, wall,
               steps > 0 ? wall / static_cast<double>(steps) : 0.0);
   for (std::size_t k = 0; k < mhdem::kStepPhaseNames.size(); ++k) {
     const auto phase = static_cast<mhdem::StepPhase>(k);
-    const std::string name(mhdem::kStepPhaseNames[k]);
-    std::printf("  %-12s %10.3f s %6.1f %%\n", name.c_str(), t.seconds(phase),
-                wall > 0.0 ? 100.0 * t.seconds(phase) / wall : 0.0);
-    writer.set_summary("timing_" + name + "_s", t.seconds(phase));
+    std::printf("  %-12s %10.3f s %6.1f %%\n", std::string(mhdem::kStepPhaseNames[k]).c_str(),
+                t.seconds(phase), wall > 0.0 ? 100.0 * t.seconds(phase) / wall : 0.0);
   }
   std::printf("  %-12s %10.3f s %6.1f %%\n", "(total)", t.total(),
               wall > 0.0 ? 100.0 * t.total() / wall : 0.0);
+}
+
+// The --timings table on stdout and as /summary@timing_<part>_s (+ timing_total_s, the sum).
+void report_timings(const mhdem::StepTimings& t, double wall, mhdem::io::Hdf5Writer& writer) {
+  print_timings(t, wall);
+  for (std::size_t k = 0; k < mhdem::kStepPhaseNames.size(); ++k) {
+    const std::string name(mhdem::kStepPhaseNames[k]);
+    writer.set_summary("timing_" + name + "_s", t.seconds(static_cast<mhdem::StepPhase>(k)));
+  }
   writer.set_summary("timing_total_s", t.total());
 }
 
@@ -298,6 +306,7 @@ int cmd_bench(const Options& o) {
   if (first.drainage != mhdem::Stage::Drainage::automatic)
     sim.set_drained(first.drainage == mhdem::Stage::Drainage::drained);
   sim.step(); // first touch of every array outside the timing
+  if (o.timings) sim.timings.enable();
   const auto start = std::chrono::steady_clock::now();
   sim.advance(o.steps);
   const double wall =
@@ -310,6 +319,7 @@ int cmd_bench(const Options& o) {
               o.name.empty() ? run.loaded.scene.name.c_str() : o.name.c_str(), o.threads,
               sim.particles.size(), n * static_cast<double>(o.steps) / wall, wall,
               static_cast<double>(usage.ru_maxrss) / 1024.0);
+  if (o.timings) print_timings(sim.timings, wall); // after the one line scripts read
   return 0;
 }
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "fluid/arcsine.hpp"
+
 namespace mhdem::fluid {
 
 namespace {
@@ -14,7 +16,7 @@ double half_chord_primitive(double x, double r) {
   if (x >= r) return 0.25 * std::numbers::pi * r * r;
   if (x <= -r) return -0.25 * std::numbers::pi * r * r;
   const double s = x / r;
-  return 0.5 * r * r * (s * std::sqrt(std::max(0.0, 1.0 - s * s)) + std::asin(s));
+  return 0.5 * r * r * (s * std::sqrt(std::max(0.0, 1.0 - s * s)) + arcsine(s));
 }
 
 // integral over [a, b] (-r <= a <= b <= r) of clamp(y, -h(x), h(x)) dx, disk-centred coordinates;
@@ -50,8 +52,8 @@ void set_disk_row_edge(double offset, double r, DiskRowEdge& e) {
   if (!e.crosses) return;
   e.w = std::sqrt(r * r - offset * offset);
   e.h_plus_w = half_chord_primitive(e.w, r);
-  // H is odd, and so is its evaluation to the bit (asin is: test
-  // DiskRectangleArea.AsinIsOddToTheBit): one asin, not two.
+  // H is odd, and so is its evaluation to the bit (arcsine is: test Arcsine.OddToTheBit): one
+  // asin, not two.
   e.h_minus_w = -e.h_plus_w;
 }
 

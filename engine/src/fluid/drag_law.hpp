@@ -81,4 +81,32 @@ inline double mixture_drag_coefficient(double beta_at_drag_porosity, double drag
   return solid_drag > 0.0 ? beta_at_drag_porosity * (1.0 - raw_porosity) / solid_drag : 0.0;
 }
 
+// The drag on a particle per unit particle volume and slip, F_d,i / (V_p (U - u_p)) =
+// beta(n_d) / (1 - n_d) (particle_drag of mixture_drag_coefficient: the raw porosity cancels).
+// In Ergun's range (n_d <= 0.8) it is `linear` + `quadratic` |slip|, both fixed by the cell, so a
+// cell's disks share them; Wen-Yu's C_D Re is a power of the slip, so there `split` is false and
+// each disk needs particle_drag_per_slip_at. 0 where the cell holds no solid (either porosity).
+struct ParticleDragPerSlip {
+  double linear;    // [Pa s/m^2]
+  double quadratic; // [kg/m^4], times |slip|
+  bool split;
+};
+inline ParticleDragPerSlip particle_drag_per_slip(double drag_porosity_value, double raw_porosity,
+                                                  double density, double viscosity,
+                                                  double diameter) {
+  const double solid_drag = 1.0 - drag_porosity_value;
+  if (!(solid_drag > 0.0) || !(raw_porosity < 1.0)) return {0.0, 0.0, true};
+  if (drag_porosity_value > kErgunMaxPorosity) return {0.0, 0.0, false};
+  return {150.0 * solid_drag * viscosity / (drag_porosity_value * diameter * diameter),
+          1.75 * density / diameter, true};
+}
+// The same at a given slip magnitude, for any porosity (both branches).
+inline double particle_drag_per_slip_at(double drag_porosity_value, double raw_porosity,
+                                        double density, double viscosity, double diameter,
+                                        double slip_magnitude) {
+  const double solid_drag = 1.0 - drag_porosity_value;
+  if (!(solid_drag > 0.0) || !(raw_porosity < 1.0)) return 0.0;
+  return interphase_coefficient(drag_porosity_value, density, viscosity, diameter, slip_magnitude) /
+         solid_drag;
+}
 } // namespace mhdem::fluid

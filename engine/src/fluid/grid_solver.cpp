@@ -370,11 +370,10 @@ void GridSolver::solve_pressure(double dt) {
     double largest_modulus = 0.0;
     for (std::size_t c = 0; c < mass_.size(); ++c) {
       const double volume = porosity_[c] * fluid_volume_per_n;
-      const double rho = eos_.density(newton_pressure_[c]);
-      const double modulus = eos_.bulk_modulus(newton_pressure_[c]);
-      residual_[c] = volume * rho - mass_[c];
-      compressibility_[c] = volume * rho / modulus;
-      largest_modulus = std::max(largest_modulus, modulus);
+      const material::SeawaterEos::State state = eos_.state(newton_pressure_[c]);
+      residual_[c] = volume * state.density - mass_[c];
+      compressibility_[c] = volume * state.density / state.bulk_modulus;
+      largest_modulus = std::max(largest_modulus, state.bulk_modulus);
     }
     for (std::size_t f = 0; f < faces_.size(); ++f) {
       if (!faces_[f].active) continue;
@@ -511,12 +510,19 @@ std::array<double, 2> GridSolver::fluid_velocity_between(const LinearWeights& ed
 
 // Per disk, its position in cell units and the interpolation weights once, for its cell, the
 // fluid velocity and both gradient components (the same values as cell_of, fluid_velocity_at
-// and interpolate_cells, each of which would compute them again).
+// and interpolate_cells, each of which would compute them again). The drag law's parts that
+// depend only on the cell are made once per cell (a few per cent of a gridded step: they held
+// five of a disk's seven divisions).
 void GridSolver::particle_forces(const ParticleView& particles, std::span<double> fx,
-                                 std::span<double> fy) const {
+                                 std::span<double> fy) {
   const std::size_t count = particles.x.size();
   if (fx.size() < count || fy.size() < count)
     throw std::invalid_argument("GridSolver::particle_forces: force spans too short");
+  cell_drag_per_slip_.resize(porosity_.size());
+  for (std::size_t c = 0; c < porosity_.size(); ++c)
+    cell_drag_per_slip_[c] =
+        particle_drag_per_slip(drag_porosity(params_.drag_porosity, porosity_[c]), porosity_[c],
+                               density_[c], params_.viscosity, mean_diameter_[c]);
   const std::int64_t n = static_cast<std::int64_t>(count);
 #pragma omp parallel for schedule(static) num_threads(thread_team(count))
   for (std::int64_t i = 0; i < n; ++i) { // each disk on its own: the same for any thread count
@@ -529,15 +535,17 @@ void GridSolver::particle_forces(const ParticleView& particles, std::span<double
     const auto u = fluid_velocity_between(linear_weights(sx, nx_ + 1), linear_weights(sy, ny_ + 1),
                                           centre_x, centre_y);
     const double slip_x = u[0] - particle_vx_[c], slip_y = u[1] - particle_vy_[c];
-    const double n_drag = drag_porosity(params_.drag_porosity, porosity_[c]);
-    const double beta = mixture_drag_coefficient(
-        interphase_coefficient(n_drag, density_[c], params_.viscosity, mean_diameter_[c],
-                               std::sqrt(slip_x * slip_x + slip_y * slip_y)),
-        n_drag, porosity_[c]);
-    // Shares of the cell drag use the raw porosity: their sum is what the fluid receives.
-    fx[i] = particle_drag(beta, slip_x, volume, porosity_[c]) -
+    const double slip = std::sqrt(slip_x * slip_x + slip_y * slip_y);
+    const ParticleDragPerSlip& k = cell_drag_per_slip_[c];
+    // The shares of a cell's drag add up to what the fluid receives (particle_drag_per_slip).
+    const double per_volume_and_slip =
+        k.split ? k.linear + k.quadratic * slip
+                : particle_drag_per_slip_at(drag_porosity(params_.drag_porosity, porosity_[c]),
+                                            porosity_[c], density_[c], params_.viscosity,
+                                            mean_diameter_[c], slip);
+    fx[i] = per_volume_and_slip * slip_x * volume -
             volume * bilinear(grad_px_.data(), nx_, centre_x, centre_y);
-    fy[i] = particle_drag(beta, slip_y, volume, porosity_[c]) -
+    fy[i] = per_volume_and_slip * slip_y * volume -
             volume * bilinear(grad_py_.data(), nx_, centre_x, centre_y);
   }
 }

@@ -11,6 +11,7 @@
 
 #include "fluid/band_ldlt.hpp"
 #include "fluid/disk_rectangle_area.hpp"
+#include "fluid/drag_law.hpp"
 #include "material/seawater_eos.hpp"
 #include "mhdem/fluid_parameters.hpp"
 
@@ -43,9 +44,9 @@ public:
   void advance(double dt, const GridBox& box, const ParticleView& particles);
 
   // Fluid force on each disk [N] (assigned, not added): drag share plus -V_p grad p, from the
-  // state of the last advance (cell-mean particle velocity and diameter of that step).
-  void particle_forces(const ParticleView& particles, std::span<double> fx,
-                       std::span<double> fy) const;
+  // state of the last advance (cell-mean particle velocity and diameter of that step). Not
+  // const: the cells' shares of the drag law are made first (cell_drag_per_slip_).
+  void particle_forces(const ParticleView& particles, std::span<double> fx, std::span<double> fy);
 
   // While drained, every advance ends with every cell reset to `pressure`
   // (m_c = n_c V_c rho(pressure)); switching on resets at once. Switching off keeps the state.
@@ -148,7 +149,10 @@ private:
   std::vector<double> mass_, pressure_, density_, porosity_;
   std::vector<double> particle_volume_, particle_vx_, particle_vy_; // volume-weighted sums/means
   std::vector<double> diameter_sum_, particle_count_, mean_diameter_;
-  std::vector<double> beta_;              // interphase coefficient of the step
+  std::vector<double> beta_; // interphase coefficient of the step
+  // particle_forces' scratch: each cell's drag per unit particle volume and slip (its disks share
+  // it in Ergun's range), made from the state at the call.
+  std::vector<ParticleDragPerSlip> cell_drag_per_slip_;
   std::vector<double> grad_px_, grad_py_; // cell-centred grad p of the last step
   std::vector<double> newton_pressure_, residual_, compressibility_; // Newton work
   std::vector<EdgeScratch> edge_scratch_; // compute_porosity's, one per thread

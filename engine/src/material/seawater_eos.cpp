@@ -31,9 +31,14 @@ double SeawaterEos::pressure(double density) const {
 }
 
 double SeawaterEos::bulk_modulus(double pressure_pa) const {
+  return state(pressure_pa).bulk_modulus;
+}
+
+SeawaterEos::State SeawaterEos::state(double pressure_pa) const {
+  const double rho = density(pressure_pa);
   const double a_plus_p_pa = a_star_bar_ * kPascalPerBar + pressure_pa;
-  const double rho0_over_rho = parameters_.reference_density / density(pressure_pa);
-  return std::numbers::ln10 * a_plus_p_pa / c_prime_ * rho0_over_rho;
+  const double rho0_over_rho = parameters_.reference_density / rho;
+  return {rho, std::numbers::ln10 * a_plus_p_pa / c_prime_ * rho0_over_rho};
 }
 
 double SeawaterEos::sound_speed(double pressure_pa) const {

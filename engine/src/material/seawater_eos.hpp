@@ -21,6 +21,13 @@ public:
   double pressure(double density) const;
   // K = rho dp/drho = ln(10) (A* + P)/C' x rho0/rho, the exact derivative of the closed form [Pa].
   double bulk_modulus(double pressure_pa) const;
+  // density(p) and bulk_modulus(p) from one logarithm (the gridded fluid's Newton needs both in
+  // every cell at every iteration); the same values to the bit.
+  struct State {
+    double density;      // [kg/m^3]
+    double bulk_modulus; // [Pa]
+  };
+  State state(double pressure_pa) const;
   // c = sqrt(K/rho) [m/s].
   double sound_speed(double pressure_pa) const;
 

@@ -6,6 +6,7 @@
 #include <random>
 #include <vector>
 
+#include "fluid/arcsine.hpp"
 #include "fluid/disk_rectangle_area.hpp"
 
 namespace mhdem::fluid {
@@ -99,13 +100,14 @@ TEST(DiskRectangleArea, TilingSumsToTheDisk) {
   }
 }
 
-// disk_rectangle_area as it was before the edges were shared (commit 36b99d5), kept here so that
-// the shared-edge evaluation is held to it bit for bit.
+// disk_rectangle_area as it was before the edges were shared (commit 36b99d5; with the engine's
+// arcsine since, as the engine's), kept here so that the shared-edge evaluation is held to it bit
+// for bit.
 double half_chord_primitive_per_cell(double x, double r) {
   if (x >= r) return 0.25 * std::numbers::pi * r * r;
   if (x <= -r) return -0.25 * std::numbers::pi * r * r;
   const double s = x / r;
-  return 0.5 * r * r * (s * std::sqrt(std::max(0.0, 1.0 - s * s)) + std::asin(s));
+  return 0.5 * r * r * (s * std::sqrt(std::max(0.0, 1.0 - s * s)) + arcsine(s));
 }
 [[gnu::noinline]] double clamped_height_integral_per_cell(double y, double a, double b, double r,
                                                           double h_a, double h_b) {
@@ -128,19 +130,6 @@ double half_chord_primitive_per_cell(double x, double r) {
   const double area = clamped_height_integral_per_cell(y_high, a, b, r, h_a, h_b) -
                       clamped_height_integral_per_cell(y_low, a, b, r, h_a, h_b);
   return std::max(0.0, area);
-}
-
-TEST(DiskRectangleArea, AsinIsOddToTheBit) {
-  // set_disk_row_edge takes H(-w) as -H(w); that is the direct evaluation only if asin(-s) is
-  // -asin(s) exactly (glibc's is). Over [0, 1], near 0 and near 1.
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  for (int k = 0; k < 1000000; ++k) {
-    double s = unit(rng);
-    if (k % 3 == 1) s *= 1e-4;
-    if (k % 3 == 2) s = 1.0 - 1e-6 * s;
-    ASSERT_EQ(std::asin(-s), -std::asin(s)) << s;
-  }
 }
 
 TEST(DiskRectangleArea, SharedEdgesGiveThePerCellAreasBitForBit) {

@@ -82,5 +82,41 @@ TEST(DragLaw, ParticleSharesAddUpToTheCellDrag) {
   EXPECT_NEAR(total, beta * slip * cell, 1e-12 * beta * slip * cell);
 }
 
+// The per-slip drag of a cell's disks (what GridSolver::particle_forces uses) against the share
+// particle_drag(mixture_drag_coefficient(interphase_coefficient)) it replaces, per unit volume
+// and slip: the same law regrouped, so equal to rounding (1e-14 relative: a few products and
+// quotients, each 1e-16). Both porosity modes, both sides of Ergun's limit, zero to large slip.
+TEST(DragLaw, PerSlipDragIsTheParticleShare) {
+  const double rho = 1025.0, mu = 1.4e-3, d = 7.8e-3, volume = 2.0e-6;
+  int split = 0, whole = 0;
+  for (double n : {0.05, 0.2, 0.5, 0.75, 0.81, 0.9, 0.99})
+    for (PorosityMode mode : {PorosityMode::equivalent3d, PorosityMode::raw2d})
+      for (double slip : {0.0, 1e-6, 1e-3, 0.3, 20.0}) {
+        const double nd = drag_porosity(mode, n);
+        const double share = particle_drag(
+            mixture_drag_coefficient(interphase_coefficient(nd, rho, mu, d, slip), nd, n), slip,
+            volume, n);
+        const ParticleDragPerSlip k = particle_drag_per_slip(nd, n, rho, mu, d);
+        const double per_slip_at = particle_drag_per_slip_at(nd, n, rho, mu, d, slip);
+        const double expected = slip > 0.0 ? share / (slip * volume) : per_slip_at;
+        EXPECT_NEAR(per_slip_at, expected, 1e-14 * expected) << n << " " << slip;
+        EXPECT_EQ(k.split, nd <= kErgunMaxPorosity) << n;
+        if (k.split) {
+          EXPECT_NEAR(k.linear + k.quadratic * slip, per_slip_at, 1e-14 * per_slip_at) << n;
+          ++split;
+        } else {
+          ++whole;
+        }
+      }
+  // Both branches were exercised (Ergun and Wen-Yu cells).
+  EXPECT_GT(split, 20);
+  EXPECT_GT(whole, 5);
+  // No solid in the cell: no drag, whatever the slip.
+  EXPECT_EQ(particle_drag_per_slip_at(1.0, 1.0, rho, mu, d, 0.1), 0.0);
+  const ParticleDragPerSlip empty = particle_drag_per_slip(1.0, 1.0, rho, mu, d);
+  EXPECT_TRUE(empty.split);
+  EXPECT_EQ(empty.linear + empty.quadratic, 0.0);
+}
+
 } // namespace
 } // namespace mhdem::fluid

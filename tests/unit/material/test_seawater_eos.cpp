@@ -35,6 +35,19 @@ TEST(SeawaterEos, ReferenceStateAndQuotedNumbers) {
   EXPECT_NEAR(eos.sound_speed(10 * kMPa), 1546.75, 1.0);
 }
 
+TEST(SeawaterEos, StateIsDensityAndBulkModulusToTheBit) {
+  // One logarithm for both (the gridded Newton's per-cell call): the very values of the two
+  // functions, so that using it changes no result. 0.1-100 MPa, and in tension.
+  const SeawaterEos eos;
+  for (double p = -50 * kMPa; p <= 100 * kMPa; p += 0.731 * kMPa) {
+    const SeawaterEos::State s = eos.state(p);
+    EXPECT_EQ(s.density, eos.density(p)) << p;
+    EXPECT_EQ(s.bulk_modulus, eos.bulk_modulus(p)) << p;
+  }
+  // And the quoted number through it (as above: closed form, 1e-12 relative).
+  EXPECT_NEAR(eos.state(10 * kMPa).bulk_modulus, 2392437511.9486, 1e-12 * 2.4e9);
+}
+
 TEST(SeawaterEos, PressureIsTheExactInverseOfDensity) {
   const SeawaterEos eos;
   for (double p = 0.1 * kMPa; p <= 100 * kMPa; p *= 1.37) {

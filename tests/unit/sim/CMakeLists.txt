@@ -30,3 +30,10 @@ add_test(NAME cli_timings_attribution
           ${CMAKE_CURRENT_BINARY_DIR}/timings_with.h5 ${CMAKE_CURRENT_BINARY_DIR}/timings_without.h5
           neighbours contacts bonds fluid integration recorders output)
 set_tests_properties(cli_timings_attribution PROPERTIES FIXTURES_REQUIRED timings_h5)
+
+# `mhdem bench --timings`: the bench's one line first (what scripts/bench reads), then the same
+# table of parts as `mhdem run --timings`, for the steps it timed.
+add_test(NAME cli_bench_timings
+  COMMAND $<TARGET_FILE:mhdem> bench ${timings_scene} --steps 50 --timings ${timings_sets})
+set_tests_properties(cli_bench_timings PROPERTIES TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "^name=[^\n]* particle_steps_per_s=[^\n]*\ntimings: 50 steps[^\n]*\n  neighbours[^\n]*\n  contacts[^\n]*\n  bonds[^\n]*\n  fluid [^\n]*\n  integration[^\n]*\n.*\\(total\\)")
