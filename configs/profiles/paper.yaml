@@ -40,6 +40,10 @@ accuracy:
   # the chaos floor: the base with its time step longer by each of these; its scatter is the
   # range of the base and these runs (docs/accuracy.md, "Chaos floor")
   floor_perturbations: [1.0e-3, 2.0e-3, 3.0e-3, 4.0e-3]
+  # The reference (every knob at its accurate end) is the sweep's longest job by far. On 2
+  # threads alone it runs 1.3x faster than on one, where beside another 12 000-disk job each
+  # runs at half speed (their working sets overflow the shared L3; docs/accuracy.md).
+  reference_threads: 2
   base: {time_scale: 1000, safety: 0.4, particles: 6000, fluid: lumped, coupling: 1}
   knobs:
     time_scale: [100, 316.228, 1000, 3162.28, 10000]

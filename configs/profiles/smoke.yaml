@@ -27,6 +27,7 @@ accuracy:
   # the chaos floor: the base with its time step longer by each of these; its scatter is the
   # range of the base and these runs (docs/accuracy.md, "Chaos floor")
   floor_perturbations: [1.0e-3, 2.0e-3, 3.0e-3, 4.0e-3, 5.0e-3, 6.0e-3, 7.0e-3, 8.0e-3]
+  reference_threads: 1           # 600 disks: a second thread would only idle the other core
   base: {time_scale: 1000, safety: 0.4, particles: 300, fluid: lumped, coupling: 1}
   knobs:
     time_scale: [300, 1000, 3000]

@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Determinism (issue 10, item 5): the same scene and seed give bitwise-identical results with 1
-and 2 threads (OMP_NUM_THREADS and --threads). Compared: every dataset (dtype, shape, bytes) and
-every attribute of every object, /summary included, except /provenance (code version, host, start
-time, threads) and the run's clock readings in /summary (wall_s, cpu_s, timing_*).
+and 2 threads, the gridded scene also with 3 (OMP_NUM_THREADS and --threads). Compared: every
+dataset (dtype, shape, bytes) and every attribute of every object, /summary included, except
+/provenance (code version, host, start time, threads) and the run's clock readings in /summary
+(wall_s, cpu_s, timing_*).
 
 Scenes (small, so that the test takes seconds): the shared 400-disk stability specimen, bonded
 in place (S_MH 25 %) and cycled undrained at CSR 0.3 for a simulated 4 ms (~8000 steps, bonds,
@@ -54,17 +55,23 @@ def run(mhdem, work, name, text, threads):
 
 def main(mhdem, work, specimen):
     os.makedirs(work, exist_ok=True)
-    for name, text in (("det_lumped", scene(specimen, "lumped")), ("det_grid", scene(specimen, "grid"))):
+    # The gridded scene also on 3 threads: from 2 threads on, its pressure solve runs on the last
+    # thread beside the contact passes, which share the pairs unevenly (Simulation::
+    # compute_forces); 3 is the case where the other threads split their part.
+    for name, text, teams in (("det_lumped", scene(specimen, "lumped"), (2,)),
+                              ("det_grid", scene(specimen, "grid"), (2, 3))):
         one, t1 = run(mhdem, work, name, text, 1)
-        two, t2 = run(mhdem, work, name, text, 2)
-        n = compare(one, two)
-        with h5py.File(one, "r") as f:
-            steps = int(f["summary"].attrs["steps"])
-            bonds = int(f["summary"].attrs.get("bond_count", 0))
-            snaps = int(f["snapshots"].attrs["count"])
-        assert steps >= 2000 and bonds > 0 and snaps >= 3, (steps, bonds, snaps)
-        print(f"{name}: {n} datasets and attributes bitwise identical with 1 and 2 threads "
-              f"({steps} steps, {bonds} bonds, {snaps} snapshots; {t1:.1f} s and {t2:.1f} s): ok")
+        for threads in teams:
+            many, tn = run(mhdem, work, name, text, threads)
+            n = compare(one, many)
+            with h5py.File(one, "r") as f:
+                steps = int(f["summary"].attrs["steps"])
+                bonds = int(f["summary"].attrs.get("bond_count", 0))
+                snaps = int(f["snapshots"].attrs["count"])
+            assert steps >= 2000 and bonds > 0 and snaps >= 3, (steps, bonds, snaps)
+            print(f"{name}: {n} datasets and attributes bitwise identical with 1 and {threads} "
+                  f"threads ({steps} steps, {bonds} bonds, {snaps} snapshots; {t1:.1f} s and "
+                  f"{tn:.1f} s): ok")
 
 
 if __name__ == "__main__":

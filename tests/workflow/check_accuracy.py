@@ -18,10 +18,11 @@ knobs three."""
 import csv
 import math
 import os
+import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from check_workflow import dry_run_counts, not_blank, png_info  # noqa: E402
+from check_workflow import SNAKEMAKE, dry_run_counts, not_blank, png_info  # noqa: E402
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
 sys.path.insert(0, os.path.join(ROOT, "workflow", "scripts"))
@@ -70,8 +71,37 @@ def check_dry_run(root, build, profile, target, want):
     assert not bad, f"dry run {target} {profile}: expected/got {bad}"
 
 
+def check_run_threads(root, build, profile, acc):
+    """The reference run on accuracy.reference_threads threads, spinning at its barriers when
+    that is more than one (its cores are its own); every other run on the profile's threads with
+    passive waits. From the dry run's commands (-p)."""
+    cores = 2  # this machine's; Snakemake gives a job at most --cores threads
+    r = subprocess.run([SNAKEMAKE, "accuracy_cost", "-n", "-p", "--forceall", "--cores",
+                        str(cores), "--config", f"profile={profile}", f"build_dir={build}"],
+                       cwd=root, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr + r.stdout
+    reference = {k: v[0] for k, v in acc["knobs"].items()}
+    ts, sf = reference["time_scale"], reference["safety"]
+    ref_id = (f"run_n{int(reference['particles'])}_ts{float(ts):g}_sf{float(sf):g}_"
+              f"{reference['fluid']}_c{int(reference['coupling'])}.yaml -o")
+    profile_threads = load(os.path.join(root, "configs", "profiles", f"{profile}.yaml"))["threads"]
+    runs = [line for line in r.stdout.splitlines() if "mhbs_cyclic" in line and "/accuracy/run_" in line]
+    assert runs, f"dry run accuracy_cost {profile}: no run commands in\n{r.stdout[-2000:]}"
+    found = 0
+    for line in runs:
+        is_ref = ref_id in line
+        found += is_ref
+        threads = min(cores, int(acc["reference_threads"]) if is_ref else int(profile_threads))
+        assert f"OMP_NUM_THREADS={threads} " in line and f"--threads {threads} " in line, line
+        assert ("OMP_WAIT_POLICY=passive" in line) == (threads == 1), line
+    assert found == 1, f"dry run accuracy_cost {profile}: the reference ({ref_id}) {found} times"
+    print(f"dry run accuracy_cost {profile}: the reference on {acc['reference_threads']} "
+          f"thread(s), {len(runs) - 1} other runs on {profile_threads}: ok")
+
+
 def dryrun(root, build, profile):
     acc = settings(root, profile)
+    check_run_threads(root, build, profile, acc)
     sizes = set(acc["knobs"]["particles"]) | {acc["base"]["particles"]}
     profile_n = load(os.path.join(root, "configs", "profiles", f"{profile}.yaml"))["particles"]
     specimens = len(sizes - {profile_n})

@@ -85,7 +85,8 @@ rule accuracy_run:
         T=BASE[0],
         S=float(BASE[1]) / 100.0,
         sig=BASE[2],
-    threads: THREADS
+        wait=acc_wait_policy,
+    threads: acc_run_threads
     resources:
         mem_mb=SET["resources"]["mem_mb"],
         runtime=SET["resources"]["runtime_min"],
@@ -95,7 +96,7 @@ rule accuracy_run:
         "--S {params.S} --sigma {params.sig} --time-scale {wildcards.ts} --safety {wildcards.sf} "
         "--fluid {wildcards.fluid} --coupling {wildcards.c} --cycles {params.cycles} "
         "--q-cyc-fraction {params.fraction} --record energy && "
-        "OMP_NUM_THREADS={threads} OMP_WAIT_POLICY=passive {params.mhdem} run {output.scene} "
+        "OMP_NUM_THREADS={threads} {params.wait} {params.mhdem} run {output.scene} "
         "-o {output.h5} --threads {threads} --timings > {log} 2>&1"
 
 

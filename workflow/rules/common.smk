@@ -182,6 +182,21 @@ def acc_table(rows):
 
 
 ACC_RUNS, ACC_TABLE = acc_runs(ACC_ROWS), acc_table(ACC_ROWS)
+ACC_REFERENCE_RUN = acc_run_id(next(v for k, _, v in ACC_ROWS if k == "reference"))
+
+
+def acc_run_threads(w):
+    """accuracy.reference_threads for the reference run, the profile's threads for the others."""
+    run = f"n{w.n}_ts{w.ts}_sf{w.sf}_{w.fluid}_c{w.c}"
+    return int(ACC["reference_threads"]) if run == ACC_REFERENCE_RUN else THREADS
+
+
+def acc_wait_policy(wildcards, threads):
+    """A run on several threads has its cores to itself (Snakemake counts threads): its threads
+    spin at the barriers (libgomp's default); passive waits cost a 2-thread gridded step about a
+    fifth (docs/accuracy.md). One thread never waits: passive, as every other job. `threads`:
+    what Snakemake gives the job (at most --cores)."""
+    return "" if threads > 1 else "OMP_WAIT_POLICY=passive"
 # accuracy_knobs: every row but the reference (whose run is needed only if another row has it)
 ACC_KNOB_ROWS = [r for r in ACC_ROWS if r[0] != "reference"]
 ACC_KNOB_RUNS, ACC_KNOB_TABLE = acc_runs(ACC_KNOB_ROWS), acc_table(ACC_KNOB_ROWS)

@@ -78,11 +78,15 @@ properties:
       accuracy:
         description: the accuracy_cost sweep; each knob list from most to least accurate
         type: object
-        required: [cycles, q_cyc_fraction, floor_perturbations, base, knobs]
+        required: [cycles, q_cyc_fraction, floor_perturbations, reference_threads, base, knobs]
         additionalProperties: false
         properties:
           cycles: {type: integer, minimum: 1}
           q_cyc_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+          reference_threads:
+            description: threads of the reference run, which then runs alone and spins at its barriers
+            type: integer
+            minimum: 1
           floor_perturbations:
             description: the time-step perturbations of the chaos-floor runs (distinct values)
             type: array

@@ -93,7 +93,7 @@ void bonded_pair_forces_pass(const PairForceArgs& pa, const BondForceArgs& ba) {
     o_load[q] = particle_part_load(v, q);
   };
   const auto [share_begin, share_end] =
-      thread_share(0, n, omp_get_thread_num(), omp_get_num_threads());
+      thread_share(0, n, omp_get_thread_num(), omp_get_num_threads(), pa.last_thread_share);
   for (std::int64_t chunk = share_begin; chunk < share_end; chunk += kBondChunk) {
     const std::int64_t chunk_end = std::min(share_end, chunk + kBondChunk);
     if (v.have_constants) {
@@ -113,7 +113,9 @@ void bonded_pair_forces_pass(const PairForceArgs& pa, const BondForceArgs& ba) {
     if (flag_exact_checks<PerBondFloor>(b, chunk, chunk_end, checks))
       break_flagged_bonds<Energy, PerBondFloor>(ba, chunk, chunk_end, drop_bond_load);
   }
+  if (pa.barrier_after_bonded) {
 #pragma omp barrier
+  }
 }
 
 template <bool Rolling, bool Damping, bool Energy = false>

@@ -28,6 +28,17 @@ struct PairForceArgs {
   ContactStore* pairs;
   const ContactParameters* params;
   double dt;
+  // When the team's last thread first runs the fluid's pressure solve (Simulation::
+  // compute_forces), its share of the pairs (0 to 1/threads); negative: equal shares. Which
+  // thread computes a pair changes nothing in its result.
+  double last_thread_share = -1.0;
+  // Whether the unbonded pass ends at a barrier. Not needed when the bonded pass follows (its own
+  // barrier precedes the gather; the two passes write disjoint slots): without it a thread done
+  // with its unbonded pairs goes on with its bonded ones while the solve still runs.
+  bool barrier_after_unbonded = true;
+  // Whether the bonded pass ends at one (else its caller's, which first notes when each thread
+  // finished: the solve's thread gets a share that makes the threads finish together).
+  bool barrier_after_bonded = true;
 };
 
 // The per-pair constants of the force law (ContactStore::Constants) of disks i and j: the same
@@ -467,6 +478,19 @@ thread_share(std::int64_t begin, std::int64_t end, std::int64_t thread, std::int
   return {begin + n * thread / threads, begin + n * (thread + 1) / threads};
 }
 
+// The same with the last thread taking the fraction `last_share` of the range and the others
+// equal parts of the rest (PairForceArgs::last_thread_share); negative: equal shares.
+inline std::pair<std::int64_t, std::int64_t> thread_share(std::int64_t begin, std::int64_t end,
+                                                          std::int64_t thread, std::int64_t threads,
+                                                          double last_share) {
+  if (!(last_share >= 0.0) || threads < 2) return thread_share(begin, end, thread, threads);
+  const std::int64_t n = end - begin;
+  const std::int64_t others =
+      n - std::clamp<std::int64_t>(std::llround(last_share * static_cast<double>(n)), 0, n);
+  if (thread == threads - 1) return {begin + others, end};
+  return {begin + others * thread / (threads - 1), begin + others * (thread + 1) / (threads - 1)};
+}
+
 // The unbonded pairs (slots from pairs->bonded_count on; the bonded ones are bonded_pair_forces').
 // Called inside a parallel region (orphaned: an omp for, or a barrier at the end).
 // With the per-pair constants filled, each thread runs the vectorised pass over its share of the
@@ -481,7 +505,8 @@ void pair_forces(const PairForceArgs& a) {
     pair_forces_scalar_pass<Rolling, Damping, Bonds, Energy>(v, first, n);
     return;
   }
-  const auto [begin, end] = thread_share(first, n, omp_get_thread_num(), omp_get_num_threads());
+  const auto [begin, end] =
+      thread_share(first, n, omp_get_thread_num(), omp_get_num_threads(), a.last_thread_share);
   if (pair_forces_vector_pass<Rolling, Damping, Bonds, Energy>(v, begin, end)) {
     const std::int32_t* const scalar = v.c.needs_scalar_pass.data();
     for (std::int64_t q = begin; q < end; ++q) {
@@ -491,7 +516,9 @@ void pair_forces(const PairForceArgs& a) {
         if (scalar[q] == ContactStore::kKinkWork) pair_kink_work(v, q);
     }
   }
+  if (a.barrier_after_unbonded) {
 #pragma omp barrier
+  }
 }
 
 // Instantiated in pair_kernels.cpp only (compiled to vectorise the pass, like bond_kernels.cpp),

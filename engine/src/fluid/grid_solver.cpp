@@ -281,10 +281,18 @@ void GridSolver::compute_cell_particle_means(const ParticleView& particles) {
 // One step
 
 void GridSolver::advance(double dt, const GridBox& box, const ParticleView& particles) {
+  prepare_advance(dt, box, particles);
+  complete_advance(dt, particles);
+}
+
+void GridSolver::prepare_advance(double dt, const GridBox& box, const ParticleView& particles) {
   if (!(dt > 0.0)) throw std::invalid_argument("GridSolver::advance: dt must be > 0");
   require_equal_lengths(particles);
   set_geometry(box);
   compute_porosity(particles);
+}
+
+void GridSolver::complete_advance(double dt, const ParticleView& particles) {
   compute_cell_particle_means(particles);
   compute_cell_drag_coefficients();
   compute_face_coefficients(dt, !drained_);

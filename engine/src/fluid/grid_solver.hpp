@@ -40,8 +40,17 @@ public:
              double thickness_lz, const GridBox& box, const ParticleView& particles,
              double initial_pressure);
 
-  // One coupling step from the previous box to `box`, with the disks at their new positions.
+  // One coupling step from the previous box to `box`, with the disks at their new positions:
+  // prepare_advance, then complete_advance.
   void advance(double dt, const GridBox& box, const ParticleView& particles);
+  // The step's parallel part: the cells follow the box, and the porosity (its loop over the
+  // disks on the thread team).
+  void prepare_advance(double dt, const GridBox& box, const ParticleView& particles);
+  // The rest, serial: the cell means of the disks, drag and face coefficients, the pressure solve
+  // (or the drained reset), the fluid masses and velocities, the pressure gradients. It reads the
+  // disks' positions, radii and velocities and writes the solver's own state only, so that it
+  // can run on one thread while the others compute the contact forces.
+  void complete_advance(double dt, const ParticleView& particles);
 
   // Fluid force on each disk [N] (assigned, not added): drag share plus -V_p grad p, from the
   // state of the last advance (cell-mean particle velocity and diameter of that step). Not

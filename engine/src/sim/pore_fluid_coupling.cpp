@@ -45,6 +45,7 @@ PoreFluidCoupling::PoreFluidCoupling(const PoreFluidCoupling& o)
     , p0_(o.p0_)
     , lz_(o.lz_)
     , interval_(o.interval_)
+    , pending_elapsed_(o.pending_elapsed_)
     , eos_(o.eos_)
     , lumped_(o.lumped_)
     , grid_(o.grid_ ? std::make_unique<fluid::GridSolver>(*o.grid_) : nullptr)
@@ -67,12 +68,28 @@ bool PoreFluidCoupling::drained() const {
 void PoreFluidCoupling::update(const ParticleSet& particles, const Walls& walls,
                                const std::array<contact::WallContacts, kWallCount>& candidates,
                                double solid_area, double mean_diameter, double elapsed) {
+  begin_update(particles, walls, elapsed);
+  solve_update(particles);
+  finish_update(particles, walls, candidates, solid_area, mean_diameter);
+}
+
+void PoreFluidCoupling::begin_update(const ParticleSet& particles, const Walls& walls,
+                                     double elapsed) {
+  pending_elapsed_ = elapsed;
+  if (grid_ && elapsed > 0.0) grid_->prepare_advance(elapsed, grid_box(walls), view(particles));
+}
+
+void PoreFluidCoupling::solve_update(const ParticleSet& particles) {
+  if (grid_ && pending_elapsed_ > 0.0) grid_->complete_advance(pending_elapsed_, view(particles));
+}
+
+void PoreFluidCoupling::finish_update(
+    const ParticleSet& particles, const Walls& walls,
+    const std::array<contact::WallContacts, kWallCount>& candidates, double solid_area,
+    double mean_diameter) {
   if (mode_ == FluidMode::none) return;
   if (lumped_) lumped_->update((walls.area() - solid_area) * lz_);
-  if (grid_) {
-    if (elapsed > 0.0) grid_->advance(elapsed, grid_box(walls), view(particles));
-    grid_->particle_forces(view(particles), fx_, fy_);
-  }
+  if (grid_) grid_->particle_forces(view(particles), fx_, fy_);
   if (boundary_mode_ == BoundaryPressureMode::particles)
     boundary_.find_chains(particles, walls, candidates, mean_diameter);
 }

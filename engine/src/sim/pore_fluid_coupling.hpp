@@ -38,9 +38,23 @@ public:
   bool drained() const;
 
   // One coupling step: the fluid follows the disks and walls over `elapsed` seconds.
+  // begin_update, solve_update and finish_update in turn.
   void update(const ParticleSet& particles, const Walls& walls,
               const std::array<contact::WallContacts, kWallCount>& wall_candidates,
               double solid_area, double mean_diameter, double elapsed);
+  // update in three parts, so that the grid's serial work (solve_update: cell means and the
+  // pressure solve; it reads the disks' positions, radii and velocities, which the contact passes
+  // do not change, and writes the fluid's own state only) can run on one thread while the others
+  // compute the contact forces. begin_update (the grid's porosity, on the thread team) reads the
+  // disks and the walls; finish_update does the rest (the lumped update, the grid's forces on
+  // the disks).
+  void begin_update(const ParticleSet& particles, const Walls& walls, double elapsed);
+  void solve_update(const ParticleSet& particles);
+  void finish_update(const ParticleSet& particles, const Walls& walls,
+                     const std::array<contact::WallContacts, kWallCount>& wall_candidates,
+                     double solid_area, double mean_diameter);
+  // Whether solve_update has work worth a thread of its own (the grid's pressure solve).
+  bool has_serial_solve() const { return grid_ != nullptr; }
   // Adds the fluid forces of the last update to the disks (every step).
   void add_forces(ParticleSet& particles, const Walls& walls) const;
   // Whether add_forces changes any disk's force: the grid's drag and pressure gradient, or the
@@ -72,6 +86,7 @@ private:
   double p0_;
   double lz_;
   int interval_;
+  double pending_elapsed_ = 0.0; // begin_update's, for solve_update
   material::SeawaterEos eos_;
   std::optional<fluid::LumpedUndrained> lumped_;
   std::unique_ptr<fluid::GridSolver> grid_;

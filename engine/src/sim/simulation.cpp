@@ -1,11 +1,15 @@
 #include "sim/simulation.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <exception>
 #include <numbers>
 #include <numeric>
 #include <stdexcept>
 #include <string>
+
+#include <omp.h>
 
 #include "core/cell_grid.hpp"
 #include "core/thread_team.hpp"
@@ -93,10 +97,13 @@ void Simulation::add_gravity() {
   }
 }
 
-void Simulation::couple_fluid() {
+void Simulation::couple_fluid(bool solved_beside) {
   if (step_count % fluid_->coupling_interval() == 0) {
-    fluid_->update(particles, walls, wall_contacts, solid_area(), mean_diameter(),
-                   time - fluid_time_);
+    if (solved_beside)
+      fluid_->finish_update(particles, walls, wall_contacts, solid_area(), mean_diameter());
+    else
+      fluid_->update(particles, walls, wall_contacts, solid_area(), mean_diameter(),
+                     time - fluid_time_);
     fluid_time_ = time;
     water_pressure_ = fluid_->mean_pressure();
     refresh_bond_water_pressure();
@@ -152,13 +159,15 @@ void Simulation::lay_out_bonded_pairs() {
   contact::prepare_pair_constants(particles, pairs, params_);
 }
 
-void Simulation::compute_forces() {
+void Simulation::compute_forces(PoreFluidCoupling* solve_beside) {
   if (pairs.bond_layout_version != bonds.version) lay_out_bonded_pairs();
   // A restored pair list has no constants (they are derived): made now, so that its pairs run the
   // vectorised pass at once (bitwise the scalar law's results, as on the run that wrote it).
   if (pairs.constants.size() != pairs.size())
     contact::prepare_pair_constants(particles, pairs, params_);
-  const contact::PairForceArgs args{&particles, &pairs, &params_, dt_};
+  const int team = thread_team(particles.size());
+  const bool beside = solve_beside != nullptr && team >= 2;
+  contact::PairForceArgs args{&particles, &pairs, &params_, dt_};
   const contact::BondForceArgs bond_args{&particles,
                                          &bonds,
                                          &bond_law_,
@@ -182,20 +191,55 @@ void Simulation::compute_forces() {
     for (auto& wc : wall_contacts) wc.work.resize(wc.particle.size());
     for (auto* v : {&bonds.fn_damp, &bonds.fs_damp, &bonds.m_damp}) v->resize(bonds.size());
   }
+  if (beside) {
+    args.last_thread_share = beside_share_;
+    args.barrier_after_unbonded = !with_bonds;
+    args.barrier_after_bonded = false;
+    beside_marks_.resize(static_cast<std::size_t>(team));
+  }
+  std::exception_ptr solve_error;
+  double solve_seconds = 0.0;
+  const auto start = std::chrono::steady_clock::now();
+  const auto since_start = [start] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
   // Each kernel ends with a barrier (an omp for's implicit one, or the bond pass's own), so the
-  // master's laps see every thread done.
-#pragma omp parallel num_threads(thread_team(particles.size()))
+  // master's laps see every thread done. With the solve beside, the passes' barriers are this
+  // region's own, after each thread has noted its times.
+#pragma omp parallel num_threads(team)
   {
+    const int thread = omp_get_thread_num();
+    if (beside && thread == omp_get_num_threads() - 1) {
+      try { // an exception must not leave the parallel region
+        solve_beside->solve_update(particles);
+      } catch (...) {
+        solve_error = std::current_exception();
+      }
+      solve_seconds = since_start();
+    }
+    if (beside) beside_marks_[thread][0] = since_start();
     pipeline_.pair_kernel(args); // the unbonded pairs
+    if (beside) beside_marks_[thread][1] = since_start();
     if (with_bonds) {
+      if (!beside) {
 #pragma omp master
-      timings.lap(StepPhase::contacts);
+        timings.lap(StepPhase::contacts);
+      }
       pipeline_.bond_kernel(args, bond_args); // the bonded pairs, both parts
+      if (!beside) {
 #pragma omp master
-      timings.lap(StepPhase::bonds);
+        timings.lap(StepPhase::bonds);
+      }
+    }
+    if (beside) {
+      beside_marks_[thread][2] = since_start();
+#pragma omp barrier
+#pragma omp master
+      share_pairs_beside_the_solve(solve_seconds, omp_get_num_threads());
     }
     pipeline_.gather_kernel(particles, pairs); // omp for: implicit barriers before
   }
+  if (solve_error) std::rethrow_exception(solve_error);
   pipeline_.wall_kernel(particles, walls, wall_contacts.data(), params_, dt_);
   if (pipeline_.energy) {
     wall_contact_force_ = walls.force;
@@ -213,6 +257,28 @@ void Simulation::compute_forces() {
     handle_bond_breakage();
     timings.lap(StepPhase::bonds);
   }
+}
+
+// After a step with the solve beside the contact passes: the time each part took on its
+// thread, booked to --timings in proportion, and the last thread's next share of the pairs,
+// that which would have made every thread finish at once (smoothed: the passes' cost moves from
+// step to step). Threads: the team that ran the passes.
+void Simulation::share_pairs_beside_the_solve(double solve_seconds, int threads) {
+  double unbonded = 0.0, bonded = 0.0;
+  for (int t = 0; t < threads; ++t) {
+    const std::array<double, 3>& m = beside_marks_[static_cast<std::size_t>(t)];
+    unbonded += m[1] - m[0];
+    bonded += m[2] - m[1];
+  }
+  timings.lap_shared<3>({StepPhase::fluid, StepPhase::contacts, StepPhase::bonds},
+                        {solve_seconds, unbonded, bonded});
+  if (threads < 2) return;
+  // Balance: solve + f D = (1 - f) D / (T - 1), D the passes' time on all threads together.
+  const double passes = unbonded + bonded;
+  if (!(passes > 0.0)) return;
+  const double balanced = (passes - (threads - 1) * solve_seconds) / (threads * passes);
+  const double target = std::clamp(balanced, 0.0, 1.0 / threads);
+  beside_share_ = 0.7 * beside_share_ + 0.3 * target;
 }
 
 void Simulation::handle_bond_breakage() {
@@ -301,20 +367,30 @@ void Simulation::step() {
     rebuild_neighbours();
     timings.lap(StepPhase::neighbours);
   }
-  compute_forces();
+  // On two or more threads the grid's serial pressure solve runs beside the contact passes: it
+  // needs only the disks' positions and velocities, which the passes do not change.
+  PoreFluidCoupling* solve_beside = nullptr;
+  if (fluid_ && fluid_->has_serial_solve() && team >= 2 &&
+      step_count % fluid_->coupling_interval() == 0) {
+    fluid_->begin_update(particles, walls, time - fluid_time_);
+    timings.lap(StepPhase::fluid);
+    solve_beside = &*fluid_;
+  }
+  compute_forces(solve_beside);
   if (gravity_on_) add_gravity();
   timings.lap(StepPhase::contacts);
   if (fluid_) {
+    const bool solved = solve_beside != nullptr;
     if (pipeline_.energy && fluid_->pushes_disks()) {
       fluid_fx_ = p.fx; // copies into kept buffers: the fluid's share is the difference
       fluid_fy_ = p.fy;
-      couple_fluid();
+      couple_fluid(solved);
       for (std::size_t i = 0; i < p.size(); ++i) {
         fluid_fx_[i] = p.fx[i] - fluid_fx_[i];
         fluid_fy_[i] = p.fy[i] - fluid_fy_[i];
       }
     } else {
-      couple_fluid();
+      couple_fluid(solved);
     }
     timings.lap(StepPhase::fluid);
   }

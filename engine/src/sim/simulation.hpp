@@ -127,12 +127,15 @@ public:
 
 private:
   friend struct CheckpointAccess;
-  void compute_forces();
+  // With `solve_beside`, the team's last thread first runs its solve_update (the grid's serial
+  // pressure solve) and then a smaller share of the pairs (beside_share_).
+  void compute_forces(PoreFluidCoupling* solve_beside = nullptr);
   bool neighbours_stale() const;
 
   void apply_servo();
+  void share_pairs_beside_the_solve(double solve_seconds, int threads);
   void handle_bond_breakage();
-  void couple_fluid();
+  void couple_fluid(bool solved_beside);
   void add_gravity();
   void refresh_bond_water_pressure();
   void account_energy(); // after the second half kick, with the full-step velocities
@@ -155,6 +158,11 @@ private:
   std::array<double, 2> gravity_{};
   double fluid_time_ = 0.0;                 // time of the last fluid update
   std::vector<double> bond_water_pressure_; // grid mode: sigma_w per bond
+  // compute_forces with the solve beside: the last thread's share of the pairs, adapted each
+  // step so that the threads finish together (no effect on any result), and each thread's times
+  // in the passes: start, end of the unbonded pass, end of the bonded pass [s since solve start].
+  double beside_share_ = 0.0;
+  std::vector<std::array<double, 3>> beside_marks_;
   scene::StepPipeline pipeline_;
   std::vector<double> x_at_build_, y_at_build_;
   std::array<double, kWallCount> wall_at_build_{};

@@ -43,6 +43,21 @@ public:
     seconds_[static_cast<std::size_t>(phase)] += std::chrono::duration<double>(now - last_).count();
     last_ = now;
   }
+  // The time since the previous lap shared among parts that ran at the same time on different
+  // threads (the fluid's pressure solve beside the contact passes), in proportion to the thread
+  // time each took: the parts still add up to the wall time.
+  template <std::size_t N>
+  void lap_shared(const std::array<StepPhase, N>& phases, const std::array<double, N>& work) {
+    if (!enabled_) return;
+    const Clock::time_point now = Clock::now();
+    const double elapsed = std::chrono::duration<double>(now - last_).count();
+    double total = 0.0;
+    for (double w : work) total += w;
+    for (std::size_t k = 0; k < N; ++k)
+      seconds_[static_cast<std::size_t>(phases[k])] +=
+          total > 0.0 ? elapsed * work[k] / total : elapsed / static_cast<double>(N);
+    last_ = now;
+  }
   void count_step() { steps_ += enabled_ ? 1 : 0; }
   std::int64_t steps() const { return steps_; }
   double seconds(StepPhase phase) const { return seconds_[static_cast<std::size_t>(phase)]; }

@@ -252,19 +252,33 @@ template <bool Energy> void check_bonded_pairs(bool grid, Constants constants) {
     bond_forces<true, Energy>(alone_args);
   }
   int broken = 0, stale = 0;
-  for (int threads : {1, 2}) {
+  // Equal shares on 1 and 2 threads; then as Simulation::compute_forces runs the passes beside
+  // the fluid's pressure solve: the last thread with a small share (and with none), no barrier
+  // between or after the passes but the caller's.
+  struct Team {
+    int threads;
+    double last_share;
+  };
+  for (const Team team : {Team{1, -1.0}, Team{2, -1.0}, Team{2, 0.13}, Team{3, 0.0}}) {
+    const int threads = team.threads;
     const ParticleSet& p0 = s.scene.p;
     BondStore bonds = s.bonds();
     ContactStore pairs = s.pairs(p0, &bonds);
     ASSERT_EQ(pairs.bonded_count, bonds.size());
     if (constants == Constants::none) pairs.constants.clear();
-    const PairForceArgs args{&p, &pairs, &k, kDt};
+    PairForceArgs args{&p, &pairs, &k, kDt};
+    const bool beside = team.last_share >= 0.0;
+    args.last_thread_share = team.last_share;
+    args.barrier_after_unbonded = args.barrier_after_bonded = !beside;
     const BondForceArgs bond_args{
         &p, &bonds, &s.scene.law, kSigmaW, grid ? pressure.data() : nullptr, kDt};
 #pragma omp parallel num_threads(threads)
     {
       pair_forces<true, true, true, Energy>(args);
       bonded_pair_forces<true, true, Energy>(args, bond_args);
+      if (beside) {
+#pragma omp barrier
+      }
     }
     broken = stale = 0;
     for (std::size_t m = 0; m < s.pair_i.size(); ++m) {

@@ -356,5 +356,32 @@ TEST(PairForces, VectorisedPassWithEnergyBookkeepingIsBitwiseTheScalarLaw) {
   expect_every_instantiation_equals_scalar<true>();
 }
 
+TEST(PairForces, UnevenThreadSharesTileTheRange) {
+  using contact::thread_share;
+  // The shares of the pairs when the last thread also runs the fluid's solve: contiguous, in
+  // thread order, covering [begin, end) once; the last one holds its fraction to a pair (the
+  // rounding of fraction x count), the others split the rest evenly (to a pair).
+  for (const std::int64_t threads : {2, 3, 5})
+    for (const double last : {0.0, 0.05, 0.2, 1.0 / threads})
+      for (const std::int64_t count : {0, 1, 7, 1000, 17681}) {
+        const std::int64_t begin = 40, end = begin + count;
+        std::int64_t next = begin;
+        for (std::int64_t t = 0; t < threads; ++t) {
+          const auto [b, e] = thread_share(begin, end, t, threads, last);
+          ASSERT_EQ(b, next) << threads << " " << last << " " << count;
+          ASSERT_LE(b, e);
+          next = e;
+          const double expected = t == threads - 1
+                                      ? last * count
+                                      : (1.0 - last) * count / static_cast<double>(threads - 1);
+          EXPECT_NEAR(static_cast<double>(e - b), expected, 1.0) << t;
+        }
+        EXPECT_EQ(next, end);
+      }
+  // A negative fraction: the equal shares.
+  for (std::int64_t t = 0; t < 3; ++t)
+    EXPECT_EQ(thread_share(10, 110, t, 3, -1.0), thread_share(10, 110, t, 3));
+}
+
 } // namespace
 } // namespace mhdem
