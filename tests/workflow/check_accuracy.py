@@ -75,7 +75,7 @@ def check_run_threads(root, build, profile, acc):
     """The reference run on accuracy.reference_threads threads, spinning at its barriers when
     that is more than one (its cores are its own); every other run on the profile's threads with
     passive waits. From the dry run's commands (-p)."""
-    cores = 2  # this machine's; Snakemake gives a job at most --cores threads
+    cores = 2  # the dry run's --cores, as on this machine: a job gets at most that many threads
     r = subprocess.run([SNAKEMAKE, "accuracy_cost", "-n", "-p", "--forceall", "--cores",
                         str(cores), "--config", f"profile={profile}", f"build_dir={build}"],
                        cwd=root, capture_output=True, text=True)

@@ -32,12 +32,11 @@ struct PairForceArgs {
   // compute_forces), its share of the pairs (0 to 1/threads); negative: equal shares. Which
   // thread computes a pair changes nothing in its result.
   double last_thread_share = -1.0;
-  // Whether the unbonded pass ends at a barrier. Not needed when the bonded pass follows (its own
-  // barrier precedes the gather; the two passes write disjoint slots): without it a thread done
-  // with its unbonded pairs goes on with its bonded ones while the solve still runs.
+  // Whether the unbonded and the bonded pass each end at a barrier. With the solve beside, the
+  // caller has one barrier after both instead (the passes write disjoint slots; the gather after
+  // it reads them all): a thread done with its unbonded pairs goes on with its bonded ones, and
+  // each thread notes when it finished, from which the caller sets the next share.
   bool barrier_after_unbonded = true;
-  // Whether the bonded pass ends at one (else its caller's, which first notes when each thread
-  // finished: the solve's thread gets a share that makes the threads finish together).
   bool barrier_after_bonded = true;
 };
 

@@ -14,12 +14,14 @@
 
 namespace mhdem::fluid {
 
+namespace detail {
 // c[0] z^(N-1) + ... + c[N-1].
 template <std::size_t N> constexpr double horner(double z, const std::array<double, N>& c) {
   double sum = c[0];
   for (std::size_t k = 1; k < N; ++k) sum = sum * z + c[k];
   return sum;
 }
+} // namespace detail
 
 inline double arcsine(double x) {
   constexpr std::array<double, 6> p{4.253011369004428248960e-3, -6.019598008014123785661e-1,
@@ -43,11 +45,11 @@ inline double arcsine(double x) {
   if (a > 0.625) {
     const double w = 1.0 - a;
     const double root = std::sqrt(w + w);
-    const double tail = root * (w * horner(w, r) / horner(w, s)) - half_pi_low_bits;
+    const double tail = root * (w * detail::horner(w, r) / detail::horner(w, s)) - half_pi_low_bits;
     angle = ((quarter_pi - root) - tail) + quarter_pi;
   } else {
     const double z = a * a;
-    angle = a * (z * horner(z, p) / horner(z, q)) + a;
+    angle = a * (z * detail::horner(z, p) / detail::horner(z, q)) + a;
   }
   return std::copysign(angle, x);
 }

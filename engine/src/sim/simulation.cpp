@@ -191,10 +191,10 @@ void Simulation::compute_forces(PoreFluidCoupling* solve_beside) {
     for (auto& wc : wall_contacts) wc.work.resize(wc.particle.size());
     for (auto* v : {&bonds.fn_damp, &bonds.fs_damp, &bonds.m_damp}) v->resize(bonds.size());
   }
+  if (solve_beside != nullptr && !beside) solve_beside->solve_update(particles); // one thread
   if (beside) {
     args.last_thread_share = beside_share_;
-    args.barrier_after_unbonded = !with_bonds;
-    args.barrier_after_bonded = false;
+    args.barrier_after_unbonded = args.barrier_after_bonded = false;
     beside_marks_.resize(static_cast<std::size_t>(team));
   }
   std::exception_ptr solve_error;
@@ -235,11 +235,10 @@ void Simulation::compute_forces(PoreFluidCoupling* solve_beside) {
       beside_marks_[thread][2] = since_start();
 #pragma omp barrier
 #pragma omp master
-      share_pairs_beside_the_solve(solve_seconds, omp_get_num_threads());
+      book_passes_beside_the_solve(solve_seconds, omp_get_num_threads());
     }
-    pipeline_.gather_kernel(particles, pairs); // omp for: implicit barriers before
+    pipeline_.gather_kernel(particles, pairs); // omp for, after the passes' last barrier
   }
-  if (solve_error) std::rethrow_exception(solve_error);
   pipeline_.wall_kernel(particles, walls, wall_contacts.data(), params_, dt_);
   if (pipeline_.energy) {
     wall_contact_force_ = walls.force;
@@ -257,13 +256,12 @@ void Simulation::compute_forces(PoreFluidCoupling* solve_beside) {
     handle_bond_breakage();
     timings.lap(StepPhase::bonds);
   }
+  if (solve_error) std::rethrow_exception(solve_error); // as if the fluid had run after
 }
 
-// After a step with the solve beside the contact passes: the time each part took on its
-// thread, booked to --timings in proportion, and the last thread's next share of the pairs,
-// that which would have made every thread finish at once (smoothed: the passes' cost moves from
-// step to step). Threads: the team that ran the passes.
-void Simulation::share_pairs_beside_the_solve(double solve_seconds, int threads) {
+// After the passes beside the solve: each part's time on its thread, booked to --timings in
+// proportion (the parts still add up to the wall time), and the next share.
+void Simulation::book_passes_beside_the_solve(double solve_seconds, int threads) {
   double unbonded = 0.0, bonded = 0.0;
   for (int t = 0; t < threads; ++t) {
     const std::array<double, 3>& m = beside_marks_[static_cast<std::size_t>(t)];
@@ -272,13 +270,18 @@ void Simulation::share_pairs_beside_the_solve(double solve_seconds, int threads)
   }
   timings.lap_shared<3>({StepPhase::fluid, StepPhase::contacts, StepPhase::bonds},
                         {solve_seconds, unbonded, bonded});
-  if (threads < 2) return;
-  // Balance: solve + f D = (1 - f) D / (T - 1), D the passes' time on all threads together.
-  const double passes = unbonded + bonded;
-  if (!(passes > 0.0)) return;
-  const double balanced = (passes - (threads - 1) * solve_seconds) / (threads * passes);
-  const double target = std::clamp(balanced, 0.0, 1.0 / threads);
-  beside_share_ = 0.7 * beside_share_ + 0.3 * target;
+  rebalance_passes_beside_the_solve(solve_seconds, unbonded + bonded, threads);
+}
+
+// The last thread's next share of the pairs: that which would have made every thread finish at
+// once, solve + f D = (1 - f) D / (T - 1) with D the passes' time on all threads together;
+// smoothed, since the passes' cost moves from step to step. No effect on any result.
+void Simulation::rebalance_passes_beside_the_solve(double solve_seconds, double passes_seconds,
+                                                   int threads) {
+  if (threads < 2 || !(passes_seconds > 0.0)) return;
+  const double balanced =
+      (passes_seconds - (threads - 1) * solve_seconds) / (threads * passes_seconds);
+  beside_share_ = 0.7 * beside_share_ + 0.3 * std::clamp(balanced, 0.0, 1.0 / threads);
 }
 
 void Simulation::handle_bond_breakage() {

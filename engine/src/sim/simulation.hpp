@@ -133,7 +133,8 @@ private:
   bool neighbours_stale() const;
 
   void apply_servo();
-  void share_pairs_beside_the_solve(double solve_seconds, int threads);
+  void book_passes_beside_the_solve(double solve_seconds, int threads);
+  void rebalance_passes_beside_the_solve(double solve_seconds, double passes_seconds, int threads);
   void handle_bond_breakage();
   void couple_fluid(bool solved_beside);
   void add_gravity();

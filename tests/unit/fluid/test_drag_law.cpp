@@ -93,12 +93,13 @@ TEST(DragLaw, PerSlipDragIsTheParticleShare) {
     for (PorosityMode mode : {PorosityMode::equivalent3d, PorosityMode::raw2d})
       for (double slip : {0.0, 1e-6, 1e-3, 0.3, 20.0}) {
         const double nd = drag_porosity(mode, n);
-        const double share = particle_drag(
-            mixture_drag_coefficient(interphase_coefficient(nd, rho, mu, d, slip), nd, n), slip,
-            volume, n);
+        // The share at this slip magnitude per unit volume and slip component (a component of
+        // 1 m/s: at a given magnitude the share is linear in the component).
+        const double beta =
+            mixture_drag_coefficient(interphase_coefficient(nd, rho, mu, d, slip), nd, n);
+        const double expected = particle_drag(beta, 1.0, volume, n) / volume;
         const ParticleDragPerSlip k = particle_drag_per_slip(nd, n, rho, mu, d);
         const double per_slip_at = particle_drag_per_slip_at(nd, n, rho, mu, d, slip);
-        const double expected = slip > 0.0 ? share / (slip * volume) : per_slip_at;
         EXPECT_NEAR(per_slip_at, expected, 1e-14 * expected) << n << " " << slip;
         EXPECT_EQ(k.split, nd <= kErgunMaxPorosity) << n;
         if (k.split) {
