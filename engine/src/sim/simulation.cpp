@@ -199,7 +199,9 @@ void Simulation::compute_forces(PoreFluidCoupling* solve_beside) {
   }
   std::exception_ptr solve_error;
   double solve_seconds = 0.0;
-  const auto start = std::chrono::steady_clock::now();
+  // The clock only with the solve beside (it sets the next share); else no work in the step.
+  const auto start =
+      beside ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
   const auto since_start = [start] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };

@@ -45,8 +45,8 @@ TEST(Arcsine, TheClosedFormValues) {
   EXPECT_EQ(arcsine(1.0), std::numbers::pi / 2); // the double nearest pi/2
   EXPECT_EQ(arcsine(-1.0), -std::numbers::pi / 2);
   EXPECT_LE(ulps_apart(arcsine(0.5), std::numbers::pi / 6), 1); // 1 ulp, as above
-  EXPECT_EQ(arcsine(1e-300), 1e-300);            // asin x = x to the bit below ~1e-8
-  EXPECT_TRUE(std::isnan(arcsine(1.0 + 1e-15))); // outside the domain, as glibc's
+  EXPECT_EQ(arcsine(1e-300), 1e-300);                           // asin x = x to the bit below ~1e-8
+  EXPECT_TRUE(std::isnan(arcsine(1.0 + 1e-15)));                // outside the domain, as glibc's
 }
 
 TEST(Arcsine, OddToTheBit) {
