@@ -40,9 +40,9 @@ accuracy:
   # the chaos floor: the base with its time step longer by each of these; its scatter is the
   # range of the base and these runs (docs/accuracy.md, "Chaos floor")
   floor_perturbations: [1.0e-3, 2.0e-3, 3.0e-3, 4.0e-3]
-  # The reference (every knob at its accurate end) is the sweep's longest job by far. On 2
-  # threads alone it runs 1.3x faster than on one, where beside another 12 000-disk job each
-  # runs at half speed (their working sets overflow the shared L3; docs/accuracy.md).
+  # The reference (every knob at its accurate end) is the sweep's longest job by far, its
+  # critical path: on 2 threads it runs 1.6-1.75x faster than on one (~2.9 h instead of ~4.8 h;
+  # docs/accuracy.md), and the rest of the sweep fits before or after it.
   reference_threads: 2
   base: {time_scale: 1000, safety: 0.4, particles: 6000, fluid: lumped, coupling: 1}
   knobs:

@@ -79,9 +79,13 @@ def main():
         time.sleep(0.01)
     p.send_signal(signal.SIGKILL)
     p.wait()
-    other = [mhdem, "run", scene, "--quiet", "--checkpoint-every", "250"] + extra
+    # Not quiet: the stage it resumes in says that its time is since the resume (its rate and
+    # ETA leave out the steps done before, which took no time in this process), no other does.
+    other = [mhdem, "run", scene, "--checkpoint-every", "250"] + extra
     r = subprocess.run(other + ["-o", out, "--resume"], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
+    done = [line for line in r.stderr.splitlines() if ": done (" in line]
+    assert done and sum("since the resume" in line for line in done) == 1, r.stderr
     c = collect(out)
     assert c.keys() == a.keys()
     assert [k for k in a if a[k] != c[k]] == ["/config"], [k for k in a if a[k] != c[k]][:10]

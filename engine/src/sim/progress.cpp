@@ -17,7 +17,26 @@ void Progress::begin_stage(const std::string& name, int index, int count) {
   index_ = index;
   count_ = count;
   stage_start_ = last_print_ = Clock::now();
-  last_steps_ = 0;
+  steps_at_start_ = 0;
+  fraction_at_start_ = 0.0;
+  resumed_ = false;
+}
+
+void Progress::resume_stage(std::int64_t stage_steps, double fraction) {
+  steps_at_start_ = stage_steps;
+  fraction_at_start_ = std::max(0.0, fraction);
+  resumed_ = true;
+}
+
+ProgressEstimate estimate_progress(std::int64_t steps, std::int64_t steps_at_start, double fraction,
+                                   double fraction_at_start, double wall_s) {
+  ProgressEstimate e;
+  if (!(wall_s > 0.0)) return e;
+  e.steps_per_s = static_cast<double>(steps - steps_at_start) / wall_s;
+  const double gained = fraction - fraction_at_start;
+  if (fraction >= 0.0 && fraction <= 1.0 && gained > 1e-6)
+    e.eta_s = wall_s * (1.0 - fraction) / gained;
+  return e;
 }
 
 void Progress::update(std::int64_t stage_steps, double sim_time, double fraction) {
@@ -26,8 +45,6 @@ void Progress::update(std::int64_t stage_steps, double sim_time, double fraction
   const double since = std::chrono::duration<double>(now - last_print_).count();
   if (since < (tty_ ? 0.25 : 10.0)) return;
   last_print_ = now;
-  last_steps_ = stage_steps;
-  last_time_ = sim_time;
   print(stage_steps, sim_time, fraction, false);
 }
 
@@ -35,16 +52,17 @@ void Progress::end_stage(const std::string& reason) {
   if (!enabled_) return;
   const double wall = std::chrono::duration<double>(Clock::now() - stage_start_).count();
   if (tty_) std::fputs("\r\033[K", stderr);
-  std::fprintf(stderr, "[%d/%d] %s: done (%s) in %.1f s\n", index_ + 1, count_, stage_.c_str(),
-               reason.c_str(), wall);
+  std::fprintf(stderr, "[%d/%d] %s: done (%s) in %.1f s%s\n", index_ + 1, count_, stage_.c_str(),
+               reason.c_str(), wall, resumed_ ? " since the resume" : "");
 }
 
 void Progress::print(std::int64_t steps, double sim_time, double fraction, bool final_line) {
   const double wall = std::chrono::duration<double>(Clock::now() - stage_start_).count();
-  const double rate = wall > 0.0 ? static_cast<double>(steps) / wall : 0.0;
+  const ProgressEstimate e =
+      estimate_progress(steps, steps_at_start_, fraction, fraction_at_start_, wall);
+  const double rate = e.steps_per_s;
   char eta[32] = "?";
-  if (fraction > 1e-6 && fraction <= 1.0)
-    std::snprintf(eta, sizeof eta, "%.0f s", wall * (1.0 - fraction) / fraction);
+  if (e.eta_s >= 0.0) std::snprintf(eta, sizeof eta, "%.0f s", e.eta_s);
   if (tty_) {
     const int width = 24;
     const int filled =

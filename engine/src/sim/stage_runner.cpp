@@ -375,6 +375,8 @@ private:
     const double t0 = stage_t0_, porosity0 = stage_porosity0_;
     std::string reason;
     std::int64_t steps = stage_steps_;
+    if (resuming)
+      progress_.resume_stage(steps, progress_fraction(st, sim_.time - t0, porosity0, steps));
     const Outputs& out = scene_.outputs;
     while (reason.empty()) {
       if (steps >= st.max_steps) {

@@ -1,5 +1,5 @@
 add_executable(test_sim test_stage_runner.cpp test_recorders.cpp test_energy_accounting.cpp
-  test_cyclic_progress.cpp test_step_timings.cpp)
+  test_cyclic_progress.cpp test_step_timings.cpp test_progress.cpp)
 target_include_directories(test_sim PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(test_sim PRIVATE mhdem_core GTest::gtest_main)
 gtest_discover_tests(test_sim)
