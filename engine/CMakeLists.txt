@@ -86,7 +86,7 @@ add_library(mhdem_io STATIC
 )
 target_link_libraries(mhdem_io PUBLIC mhdem_headers yaml-cpp hdf5::hdf5_cpp hdf5::hdf5)
 
-add_executable(mhdem apps/mhdem.cpp apps/scene_setup.cpp)
+add_executable(mhdem apps/mhdem.cpp apps/scene_setup.cpp apps/build_identity.cpp)
 target_link_libraries(mhdem PRIVATE mhdem_io mhdem_core)
 target_include_directories(mhdem PRIVATE ${CMAKE_BINARY_DIR}/generated)
 add_dependencies(mhdem mhdem_version)

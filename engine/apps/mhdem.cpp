@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "build_identity.hpp"
 #include "core/thread_team.hpp"
 #include "io/checkpoint.hpp"
 #include "io/hdf5_writer.hpp"
@@ -58,8 +59,8 @@ folder). The file is written as OUT.h5.partial and renamed when the run complete
   --quiet               no progress display
   --checkpoint-every N  write OUT.h5.ckpt every N steps (= --set outputs.checkpoint_every=N)
   --resume              continue from OUT.h5.ckpt if present (same scene, config and mhdem
-                        version; the checkpoint interval may differ); the result is bitwise
-                        the one of an uninterrupted run
+                        build: version and executable; the checkpoint interval may differ);
+                        the result is bitwise the one of an uninterrupted run
   --timings             print the wall time spent in each part of the step (neighbours,
                         contacts, bonds, fluid, integration, recorders, output, control) and
                         store it as /summary@timing_<part>_s; the results are unchanged
@@ -231,12 +232,16 @@ int cmd_run(const Options& o, int argc, char** argv) {
   const std::string out = o.output.empty() ? scene.name + ".h5" : o.output;
   const std::string ckpt = out + ".ckpt";
   std::optional<mhdem::io::CheckpointFile> resume;
+  // Read once (the executable's bytes), only by runs that write or read checkpoints.
+  const std::string identity = o.resume || scene.outputs.checkpoint_every > 0
+                                   ? mhdem::app::build_identity(kVersion)
+                                   : std::string();
   if (o.resume) {
     std::error_code ec;
     if (std::filesystem::exists(ckpt, ec)) {
       resume = mhdem::io::read_checkpoint(ckpt);
-      if (resume->code_version != kVersion)
-        throw mhdem::ConfigError(ckpt + ": expected a checkpoint of mhdem " + kVersion +
+      if (resume->code_version != identity)
+        throw mhdem::ConfigError(ckpt + ": expected a checkpoint of mhdem " + identity +
                                  ", got one of mhdem " + resume->code_version);
       if (resume->config != run.resume_config)
         throw mhdem::ConfigError(ckpt + ": expected a checkpoint of this scene and config (" +
@@ -262,7 +267,7 @@ int cmd_run(const Options& o, int argc, char** argv) {
   mhdem::CheckpointControl checkpoints;
   checkpoints.every = every;
   checkpoints.write = [&](const std::string& state) {
-    mhdem::io::write_checkpoint(ckpt, {kVersion, run.resume_config, state, sink.journal()});
+    mhdem::io::write_checkpoint(ckpt, {identity, run.resume_config, state, sink.journal()});
   };
   if (resume) {
     sink.replay(resume->journal);

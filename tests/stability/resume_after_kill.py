@@ -3,8 +3,8 @@
 SIGKILL at a random moment (seeded) after its first checkpoint, then `mhdem run --resume`, gives
 an OUT.h5 whose datasets and attributes are bitwise those of an uninterrupted run (except
 /provenance and the clock readings wall_s, cpu_s, timing_* in /summary). Also: --resume without
-a checkpoint starts over (one line), a checkpoint of another config is refused (exit 2, one line),
-one taken at another checkpoint interval is resumed, and an unwritable output folder is a one-line
+a checkpoint starts over (one line), a checkpoint of another config or another build of mhdem is
+refused (exit 2, one line), one taken at another checkpoint interval is resumed, and an unwritable output folder is a one-line
 error that leaves no file.
 usage: resume_after_kill.py MHDEM WORKDIR SCENE.yaml [--set ...]..."""
 import os
@@ -72,6 +72,22 @@ def main():
                        capture_output=True, text=True)
     assert r.returncode == 2 and r.stderr.count("\n") == 1 and "different config" in r.stderr, \
         (r.returncode, r.stderr)
+    # Another build of the engine (here the same executable with one byte appended, which still
+    # runs; in practice another compiler, -march=native, or a dirty tree under the same `git
+    # describe`): refused, exit 2, one line, the checkpoint kept; this build then resumes it.
+    other_build = os.path.join(work, "mhdem_other_build")
+    shutil.copyfile(mhdem, other_build)
+    with open(other_build, "ab") as f:
+        f.write(b"\0")
+    os.chmod(other_build, 0o755)
+    r = subprocess.run([other_build] + base[1:] + ["-o", out, "--resume"], capture_output=True,
+                       text=True)
+    assert r.returncode == 2 and r.stderr.count("\n") == 1 and "(binary " in r.stderr, \
+        (r.returncode, r.stderr)
+    assert os.path.exists(ckpt), "a refused checkpoint was removed"
+    r = subprocess.run(base + ["-o", out, "--resume"], capture_output=True, text=True)
+    assert r.returncode == 0 and collect(out) == a, r.stderr
+    print("a checkpoint of another build refused, then resumed by its own")
     # Another checkpoint interval (results do not depend on it): resumed all the same, and only
     # /config's checkpoint_every line tells the two results apart.
     p = subprocess.Popen(base + ["-o", out])

@@ -1,0 +1,15 @@
+#pragma once
+// What a checkpoint must have been written by to be resumed: the code version and this very
+// executable. Two builds of one commit (another compiler, -march=native) or two builds of a dirty
+// tree (one `git describe`, other code) round differently, so resuming across them would break
+// the resumed run's bitwise equality with an uninterrupted one without a word.
+
+#include <string>
+
+namespace mhdem::app {
+
+// "VERSION (binary HASH)": HASH is the FNV-1a 64 of the running executable's bytes
+// (/proc/self/exe); "VERSION (binary unknown)" where it cannot be read.
+std::string build_identity(const std::string& version);
+
+} // namespace mhdem::app
