@@ -9,8 +9,9 @@ namespace mhdem::app {
 
 namespace {
 
-std::uint64_t fnv1a(std::ifstream& in) {
-  std::uint64_t hash = 0xcbf29ce484222325ULL;
+// The hash of the stream's bytes; false when a read failed before its end.
+bool fnv1a(std::ifstream& in, std::uint64_t& hash) {
+  hash = 0xcbf29ce484222325ULL;
   std::vector<char> block(1 << 16);
   while (in) {
     in.read(block.data(), static_cast<std::streamsize>(block.size()));
@@ -20,17 +21,22 @@ std::uint64_t fnv1a(std::ifstream& in) {
       hash *= 0x100000001b3ULL;
     }
   }
-  return hash;
+  return !in.bad();
 }
 
 } // namespace
 
 std::string build_identity(const std::string& version) {
   std::ifstream exe("/proc/self/exe", std::ios::binary);
-  if (!exe) return version + " (binary unknown)";
+  std::uint64_t hash = 0;
+  if (!exe || !fnv1a(exe, hash)) return version + " " + kUnknownBinary;
   char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a(exe)));
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
   return version + " (binary " + hex + ")";
+}
+
+bool identifies_a_binary(const std::string& identity) {
+  return identity.find(kUnknownBinary) == std::string::npos;
 }
 
 } // namespace mhdem::app

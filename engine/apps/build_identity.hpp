@@ -9,7 +9,10 @@
 namespace mhdem::app {
 
 // "VERSION (binary HASH)": HASH is the FNV-1a 64 of the running executable's bytes
-// (/proc/self/exe); "VERSION (binary unknown)" where it cannot be read.
+// (/proc/self/exe); "VERSION " + kUnknownBinary where it cannot be read.
+inline constexpr const char* kUnknownBinary = "(binary unknown)";
 std::string build_identity(const std::string& version);
+// False for an identity without a hash, which can vouch for no checkpoint.
+bool identifies_a_binary(const std::string& identity);
 
 } // namespace mhdem::app

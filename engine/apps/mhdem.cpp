@@ -240,9 +240,15 @@ int cmd_run(const Options& o, int argc, char** argv) {
     std::error_code ec;
     if (std::filesystem::exists(ckpt, ec)) {
       resume = mhdem::io::read_checkpoint(ckpt);
+      if (!mhdem::app::identifies_a_binary(identity))
+        throw mhdem::ConfigError(ckpt + ": cannot check which build wrote it (this "
+                                        "executable could not be read from /proc/self/exe); run "
+                                        "without --resume");
       if (resume->code_version != identity)
         throw mhdem::ConfigError(ckpt + ": expected a checkpoint of mhdem " + identity +
-                                 ", got one of mhdem " + resume->code_version);
+                                 ", got one of mhdem " + resume->code_version +
+                                 "; resume it with the executable that wrote it, or run "
+                                 "without --resume");
       if (resume->config != run.resume_config)
         throw mhdem::ConfigError(ckpt + ": expected a checkpoint of this scene and config (" +
                                  o.target +

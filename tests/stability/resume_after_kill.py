@@ -3,9 +3,9 @@
 SIGKILL at a random moment (seeded) after its first checkpoint, then `mhdem run --resume`, gives
 an OUT.h5 whose datasets and attributes are bitwise those of an uninterrupted run (except
 /provenance and the clock readings wall_s, cpu_s, timing_* in /summary). Also: --resume without
-a checkpoint starts over (one line), a checkpoint of another config or another build of mhdem is
-refused (exit 2, one line), one taken at another checkpoint interval is resumed, and an unwritable output folder is a one-line
-error that leaves no file.
+a checkpoint starts over (one line), a checkpoint of another config or another build of mhdem
+is refused (exit 2, one line), one taken at another checkpoint interval is resumed, and an
+unwritable output folder is a one-line error that leaves no file.
 usage: resume_after_kill.py MHDEM WORKDIR SCENE.yaml [--set ...]..."""
 import os
 import random
@@ -25,6 +25,18 @@ def config_lines(path):
     with h5py.File(path, "r") as f:
         text = f["config"][()]
     return (text.decode() if isinstance(text, bytes) else text).splitlines()
+
+
+def kill_after_first_checkpoint(p, ckpt):
+    """SIGKILL the run p once its first checkpoint exists; the run must not end before that
+    (it would delete the checkpoint, and the resume after it would start from the beginning)."""
+    while not os.path.exists(ckpt):
+        if p.poll() is not None:
+            sys.exit("run ended before its first checkpoint: lower --checkpoint-every")
+        time.sleep(0.01)
+    p.send_signal(signal.SIGKILL)
+    p.wait()
+    assert os.path.exists(ckpt), "no checkpoint left by the killed run"
 
 
 def main():
@@ -63,11 +75,7 @@ def main():
                        capture_output=True, text=True)
     assert r.returncode == 0 and collect(os.path.join(work, "fresh.h5")) == a, r.stderr
     # A checkpoint of another config: exit 2, one line.
-    p = subprocess.Popen(base + ["-o", out])
-    while not os.path.exists(ckpt) and p.poll() is None:
-        time.sleep(0.01)
-    p.send_signal(signal.SIGKILL)
-    p.wait()
+    kill_after_first_checkpoint(subprocess.Popen(base + ["-o", out]), ckpt)
     r = subprocess.run(base + ["-o", out, "--resume", "--set", "seed=99"],
                        capture_output=True, text=True)
     assert r.returncode == 2 and r.stderr.count("\n") == 1 and "different config" in r.stderr, \
@@ -82,25 +90,22 @@ def main():
     os.chmod(other_build, 0o755)
     r = subprocess.run([other_build] + base[1:] + ["-o", out, "--resume"], capture_output=True,
                        text=True)
-    assert r.returncode == 2 and r.stderr.count("\n") == 1 and "(binary " in r.stderr, \
-        (r.returncode, r.stderr)
+    assert r.returncode == 2 and r.stderr.count("\n") == 1 and \
+        "expected a checkpoint of mhdem" in r.stderr, (r.returncode, r.stderr)
     assert os.path.exists(ckpt), "a refused checkpoint was removed"
     r = subprocess.run(base + ["-o", out, "--resume"], capture_output=True, text=True)
     assert r.returncode == 0 and collect(out) == a, r.stderr
     print("a checkpoint of another build refused, then resumed by its own")
     # Another checkpoint interval (results do not depend on it): resumed all the same, and only
     # /config's checkpoint_every line tells the two results apart.
-    p = subprocess.Popen(base + ["-o", out])
-    while not os.path.exists(ckpt) and p.poll() is None:
-        time.sleep(0.01)
-    p.send_signal(signal.SIGKILL)
-    p.wait()
+    kill_after_first_checkpoint(subprocess.Popen(base + ["-o", out]), ckpt)
     # Not quiet: the stage it resumes in says that its time is since the resume (its rate and
     # ETA leave out the steps done before, which took no time in this process), no other does.
     other = [mhdem, "run", scene, "--checkpoint-every", "250"] + extra
     r = subprocess.run(other + ["-o", out, "--resume"], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     done = [line for line in r.stderr.splitlines() if ": done (" in line]
+    assert "mhdem: resuming from" in r.stderr, r.stderr
     assert done and sum("since the resume" in line for line in done) == 1, r.stderr
     c = collect(out)
     assert c.keys() == a.keys()

@@ -24,7 +24,7 @@ void Progress::begin_stage(const std::string& name, int index, int count) {
 
 void Progress::resume_stage(std::int64_t stage_steps, double fraction) {
   steps_at_start_ = stage_steps;
-  fraction_at_start_ = std::max(0.0, fraction);
+  fraction_at_start_ = fraction;
   resumed_ = true;
 }
 
@@ -33,8 +33,9 @@ ProgressEstimate estimate_progress(std::int64_t steps, std::int64_t steps_at_sta
   ProgressEstimate e;
   if (!(wall_s > 0.0)) return e;
   e.steps_per_s = static_cast<double>(steps - steps_at_start) / wall_s;
+  // A share unknown at the start (negative) leaves the gain unknown too.
   const double gained = fraction - fraction_at_start;
-  if (fraction >= 0.0 && fraction <= 1.0 && gained > 1e-6)
+  if (fraction >= 0.0 && fraction <= 1.0 && fraction_at_start >= 0.0 && gained > 1e-6)
     e.eta_s = wall_s * (1.0 - fraction) / gained;
   return e;
 }

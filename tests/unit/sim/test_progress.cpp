@@ -23,14 +23,15 @@ TEST(Progress, ResumedStageLeavesOutItsEarlierSteps) {
   // since: 500 steps/s (not 100 500), and 59.8 % left at 0.02 %/s is 2990 s (not 15 s).
   const auto e = estimate_progress(1005000, 1000000, 0.402, 0.4, 10.0);
   EXPECT_NEAR(e.steps_per_s, 500.0, 500.0 * kRoundoff);
-  // (0.402 - 0.4) carries the binary rounding of both decimals: ~1e-13 relative.
+  // (0.402 - 0.4) carries the binary rounding of both decimals: ~1e-15 relative, well inside.
   EXPECT_NEAR(e.eta_s, 2990.0, 2990.0 * 1e-9);
 }
 
 TEST(Progress, UnknownFractionOrNoneGainedHasNoEta) {
-  EXPECT_LT(estimate_progress(100, 0, -1.0, 0.0, 5.0).eta_s, 0.0); // the stage's end unknown
-  EXPECT_LT(estimate_progress(100, 50, 0.3, 0.3, 5.0).eta_s, 0.0); // nothing gained yet
-  EXPECT_LT(estimate_progress(100, 0, 0.5, 0.0, 0.0).eta_s, 0.0);  // no time yet
+  EXPECT_LT(estimate_progress(100, 0, -1.0, 0.0, 5.0).eta_s, 0.0);  // the stage's end unknown
+  EXPECT_LT(estimate_progress(100, 50, 0.3, 0.3, 5.0).eta_s, 0.0);  // nothing gained yet
+  EXPECT_LT(estimate_progress(100, 0, 0.5, 0.0, 0.0).eta_s, 0.0);   // no time yet
+  EXPECT_LT(estimate_progress(100, 50, 0.5, -1.0, 5.0).eta_s, 0.0); // share unknown at resume
   EXPECT_EQ(estimate_progress(100, 0, 0.5, 0.0, 0.0).steps_per_s, 0.0);
 }
 
