@@ -23,8 +23,9 @@ TEST(Progress, ResumedStageLeavesOutItsEarlierSteps) {
   // since: 500 steps/s (not 100 500), and 59.8 % left at 0.02 %/s is 2990 s (not 15 s).
   const auto e = estimate_progress(1005000, 1000000, 0.402, 0.4, 10.0);
   EXPECT_NEAR(e.steps_per_s, 500.0, 500.0 * kRoundoff);
-  // (0.402 - 0.4) carries the binary rounding of both decimals: ~1e-15 relative, well inside.
-  EXPECT_NEAR(e.eta_s, 2990.0, 2990.0 * 1e-9);
+  // The ETA divides by 0.402 - 0.4, whose cancellation leaves at most ~3e-14 relative of the
+  // decimals' binary rounding: inside kRoundoff.
+  EXPECT_NEAR(e.eta_s, 2990.0, 2990.0 * kRoundoff);
 }
 
 TEST(Progress, UnknownFractionOrNoneGainedHasNoEta) {
